@@ -1,0 +1,1 @@
+"""robodyn's command-line interface (Typer)."""
