@@ -1,0 +1,84 @@
+"""The ``robodyn`` command: solve, validate, render, check.
+
+Commands are thin: parse options, call the library, print, exit. A bad input file gives
+one located message on stderr and exit code 2 (see :mod:`robodyn.cli.common`).
+"""
+
+from __future__ import annotations
+
+import json
+from enum import Enum
+from pathlib import Path
+from typing import Annotated, List
+
+import typer
+
+from robodyn.solvers.errors import RobodynError
+from robodyn.solvers.loader import load_exercise
+from robodyn.solvers.serialize import solution_to_data
+from robodyn.solvers.solve import solve as solve_exercise
+
+from .common import USAGE_ERROR, exit_on_error
+
+app = typer.Typer(
+    name="robodyn",
+    help="Solve robot kinematics and dynamics exercises step by step, render solution sets "
+         "(Markdown, LaTeX, PDF, HTML; Spanish or English) and check students' answers.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+
+class SolveFormat(str, Enum):
+    text = "text"
+    json = "json"
+    md = "md"
+    tex = "tex"
+
+
+class Language(str, Enum):
+    es = "es"
+    en = "en"
+
+
+@app.command()
+@exit_on_error
+def solve(
+    file: Annotated[Path, typer.Argument(help="An exercise YAML file.")],
+    format: Annotated[SolveFormat, typer.Option("--format", "-f", help="text: results and steps on the terminal; json: the JSON contract; md/tex: the step-by-step solution.")] = SolveFormat.text,
+    lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the prose.")] = Language.es,
+) -> None:
+    """Solve one exercise and print its results with every intermediate step."""
+    solution = solve_exercise(load_exercise(file))
+    if format is SolveFormat.json:
+        typer.echo(json.dumps(solution_to_data(solution), ensure_ascii=False, indent=2))
+        return
+    from robodyn.templates.rendering import render_solution
+    typer.echo(render_solution(solution, format.value, lang.value))
+
+
+@app.command()
+def validate(
+    files: Annotated[List[Path], typer.Argument(help="Exercise YAML files to check.")],
+) -> None:
+    """Check exercise files without solving them: one located message per bad file."""
+    failures = 0
+    for file in files:
+        try:
+            exercise = load_exercise(file)
+        except RobodynError as error:
+            failures += 1
+            typer.echo(f"error: {error}", err=True)
+        else:
+            typer.echo(f"ok: {file} ({exercise.id}, {exercise.kind})")
+    if failures:
+        raise typer.Exit(USAGE_ERROR)
+
+
+def _register_optional_commands() -> None:
+    from . import render_command, check_command  # noqa: F401  (imported for registration)
+
+
+def main() -> None:  # console-script entry point
+    app()

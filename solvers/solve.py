@@ -1,0 +1,28 @@
+"""Dispatch an exercise to its solver: ``solve(load_exercise(path)) -> Solution``."""
+
+from __future__ import annotations
+
+from .model import BodyProblem, ConceptProblem, Exercise, RobotProblem
+from .steps import Solution, Step
+
+__all__ = ["solve", "solve_concept"]
+
+
+def solve_concept(exercise: Exercise) -> Solution:
+    """A concept exercise's solution is its model answer."""
+    problem: ConceptProblem = exercise.problem  # type: ignore[assignment]
+    return Solution(exercise=exercise, results={"answer": problem.answer},
+                    steps=(Step("concept.answer", data={"text": problem.answer}),))
+
+
+def solve(exercise: Exercise) -> Solution:
+    """Solve any exercise; the solver is chosen by the problem's type."""
+    if isinstance(exercise.problem, ConceptProblem):
+        return solve_concept(exercise)
+    if isinstance(exercise.problem, BodyProblem):
+        from .body_solver import solve_body
+        return solve_body(exercise)
+    if isinstance(exercise.problem, RobotProblem):
+        from .robot_solver import solve_robot
+        return solve_robot(exercise)
+    raise TypeError(f"no solver for {type(exercise.problem).__name__}")

@@ -1,0 +1,28 @@
+# Prose of the body steps (English).
+sections:
+  body.mass: "Mass of the body"
+  body.center_of_mass: "Centre of mass"
+  body.inertia_com: "Inertia tensor at the centre of mass"
+  body.frames: "Change of reference frame"
+  body.numeric: "Numeric values"
+steps:
+  body.volume_element.cartesian: "We integrate over the volume of the body in Cartesian coordinates, with the volume element:"
+  body.volume_element.cylindrical: "We integrate over the volume of the body in cylindrical coordinates $(r, \\phi, z)$, with the volume element:"
+  body.volume_element.spherical: "We integrate over the volume of the body in spherical coordinates $(r, \\theta, \\phi)$, $\\theta$ measured from the $z$ axis, with the volume element:"
+  body.volume_element.line: "Since the body is a slender rod along the $z$ axis, the mass element is:"
+  body.mass.integral: "The mass of the body is the integral of its density over the volume:"
+  body.density.from_mass: "Solving for the density in terms of the mass $m$:"
+  body.com.integral: "The $<<axis>>$ coordinate of the centre of mass is found as follows:"
+  body.com.result: "and we conclude that the centre of mass of the body is at:"
+  body.inertia.integral.moment: "Now about the centre of mass, the moment of inertia $I_{<<entry>>}$ is:"
+  body.inertia.integral.product: "The product of inertia $I_{<<entry>>}$ is:"
+  body.inertia_com.result: "Hence the inertia tensor at the centre of mass is:"
+  body.frame.com: "The centre of mass seen from frame $\\{<<frame>>\\}$ is:"
+  body.frame.steiner: "Applying the parallel-axis (Steiner) theorem for frame $\\{<<frame>>\\}$:"
+  body.frame.inverse: "The result can be checked the other way round, applying the parallel-axis theorem with care, which confirms the results obtained:"
+  body.numeric.values: "With the numeric values of the exercise:"
+  body.numeric.mass: "its mass is:"
+  body.numeric.center_of_mass: "the centre of mass is at:"
+  body.numeric.inertia_com: "the inertia tensor at the centre of mass is:"
+  body.numeric.inertia: "and for frame $\\{<<frame>>\\}$ we obtain:"
+notes: {}

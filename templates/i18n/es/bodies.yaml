@@ -1,0 +1,28 @@
+# Prose of the body steps, in the voice of the source document (Spanish).
+sections:
+  body.mass: "Masa del cuerpo"
+  body.center_of_mass: "Centro de masa"
+  body.inertia_com: "Tensor de inercia en el centro de masa"
+  body.frames: "Cambio de sistema de referencia"
+  body.numeric: "Valores numéricos"
+steps:
+  body.volume_element.cartesian: "Se integra sobre el volumen del cuerpo en coordenadas cartesianas, con elemento de volumen diferencial:"
+  body.volume_element.cylindrical: "Se integra sobre el volumen del cuerpo en coordenadas cilíndricas $(r, \\phi, z)$, con elemento de volumen diferencial:"
+  body.volume_element.spherical: "Se integra sobre el volumen del cuerpo en coordenadas esféricas $(r, \\theta, \\phi)$, con $\\theta$ medido desde el eje $z$, y elemento de volumen diferencial:"
+  body.volume_element.line: "Por tratarse de una barra esbelta a lo largo del eje $z$, el elemento de masa diferencial es:"
+  body.mass.integral: "La masa del cuerpo es la integral de su densidad sobre el volumen:"
+  body.density.from_mass: "Despejando la densidad en términos de la masa $m$:"
+  body.com.integral: "La coordenada $<<axis>>$ del centro de masa se determina de la siguiente manera:"
+  body.com.result: "y se concluye que el centro de masa del cuerpo se encuentra en:"
+  body.inertia.integral.moment: "Considerando ahora el centro de masa del cuerpo, el momento de inercia $I_{<<entry>>}$ es:"
+  body.inertia.integral.product: "El producto de inercia $I_{<<entry>>}$ es:"
+  body.inertia_com.result: "Entonces el tensor de inercia en el centro de masa es:"
+  body.frame.com: "El centro de masa visto desde el sistema $\\{<<frame>>\\}$ es:"
+  body.frame.steiner: "Empleando el Teorema de Steiner para el sistema de referencia $\\{<<frame>>\\}$:"
+  body.frame.inverse: "Puede verificarse el resultado anterior en sentido inverso, teniendo cuidado en la aplicación del teorema de Steiner, lo cual comprueba los resultados obtenidos:"
+  body.numeric.values: "Con los valores numéricos del ejercicio:"
+  body.numeric.mass: "su masa es de:"
+  body.numeric.center_of_mass: "el centro de masa se encuentra en:"
+  body.numeric.inertia_com: "el tensor de inercia en el centro de masa es:"
+  body.numeric.inertia: "y se obtiene para el sistema $\\{<<frame>>\\}$:"
+notes: {}

@@ -1,0 +1,1 @@
+"""Independent oracles for robodyn's tests: code that shares nothing with robodyn."""
