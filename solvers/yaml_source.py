@@ -64,7 +64,13 @@ def read_yaml_text(text: str, name: str = "<input>") -> tuple[Any, Lines]:
     return data, lines
 
 
+_PLAIN_TAGS = ("tag:yaml.org,2002:map", "tag:yaml.org,2002:seq", "tag:yaml.org,2002:omap")
+
+
 def _construct(loader: yaml.SafeLoader, node: yaml.Node, path: tuple, lines: Lines, name: str) -> Any:
+    if isinstance(node, (yaml.MappingNode, yaml.SequenceNode)) and node.tag not in _PLAIN_TAGS:
+        raise ExerciseError(_dotted(path) or None, f"unsupported YAML tag {node.tag}", file=name,
+                            line=node.start_mark.line + 1, hint="remove the '!!...' tag")
     if isinstance(node, yaml.MappingNode):
         loader.flatten_mapping(node)
         result: dict[Any, Any] = {}
