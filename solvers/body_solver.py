@@ -31,7 +31,6 @@ def solve_body(exercise: Exercise) -> Solution:
     want = set(problem.want)
     steps: list[Step] = []
     region = bodies.region_of(body)
-    line = region.coordinates == "line"
 
     density, mass_scale = _density(body)
     integrals = bodies.integrate_body(body, density)
@@ -39,29 +38,33 @@ def solve_body(exercise: Exercise) -> Solution:
     mass_symbolic = body.mass if body.mass is not None else integrals.mass
 
     def written(expr):
-        return sp.factor(sp.sympify(expr).subs(in_mass)) if in_mass else expr
+        return sp.factor(expr.subs(in_mass)) if in_mass else expr
 
     steps.append(section("body.mass"))
     steps.append(Step(f"body.volume_element.{region.coordinates}",
                       data={"coordinates": region.coordinates}))
-    steps.append(Step("body.mass.integral", labels={"dm": "\\lambda" if line else "\\rho"},
+    steps.append(Step("body.mass.integral", labels={"density": density},
                       forms=_integral_forms(region, density, integrals.mass)))
     if in_mass:
         scale, value = next(iter(in_mass.items()))
-        steps.append(Step("body.density.from_mass", labels={}, forms=(value,), data={"scale": scale}))
+        steps.append(Step("body.density.from_mass", labels={"scale": scale}, forms=(value,)))
 
-    steps.append(section("body.center_of_mass"))
-    for k, axis in enumerate(_AXES):
+    show_com = bool(want & {"center_of_mass", "inertia_com", "inertia"})
+    show_tensor = bool(want & {"inertia_com", "inertia"})
+    if show_com:
+        steps.append(section("body.center_of_mass"))
+    for k, axis in enumerate(_AXES if show_com else ()):
         integrand = bodies.position(region)[k] * density
         forms = tuple(sp.Mul(1 / mass_symbolic, f, evaluate=False) if isinstance(f, sp.Integral) else f
                       for f in _integral_forms(region, integrand, integrals.center[k]))
         steps.append(Step("body.com.integral", labels={"axis": axis}, forms=forms))
-    steps.append(Step("body.com.result", forms=(integrals.center,)))
-
-    steps.append(section("body.inertia_com"))
+    if show_com:
+        steps.append(Step("body.com.result", forms=(integrals.center,)))
+        if show_tensor:
+            steps.append(section("body.inertia_com"))
     relative = bodies.position(region) - integrals.center
     tensor_com = sp.ImmutableMatrix(integrals.inertia_com.applyfunc(written))
-    for entry, (i, j) in bodies.INERTIA_ENTRIES.items():
+    for entry, (i, j) in (bodies.INERTIA_ENTRIES.items() if show_tensor else ()):
         integrand = bodies.inertia_integrand(relative, entry) * density
         forms = _integral_forms(region, integrand, integrals.inertia_com[i, j])
         if in_mass:
@@ -70,7 +73,8 @@ def solve_body(exercise: Exercise) -> Solution:
         kind = "moment" if i == j else "product"
         steps.append(Step(f"body.inertia.integral.{kind}", labels={"entry": entry, "a": a, "b": b},
                           forms=forms))
-    steps.append(Step("body.inertia_com.result", forms=(tensor_com,)))
+    if show_tensor:
+        steps.append(Step("body.inertia_com.result", forms=(tensor_com,)))
 
     results: dict = {}
     mass_result = integrals.mass if body.density is not None else mass_symbolic
@@ -82,9 +86,10 @@ def solve_body(exercise: Exercise) -> Solution:
         results["inertia_com"] = tensor_com
 
     frame_tensors, frame_coms = {}, {}
-    if problem.frames:
+    frames = problem.frames if "inertia" in want else ()
+    if frames:
         steps.append(section("body.frames"))
-    for frame in problem.frames:
+    for frame in frames:
         labels = {"frame": frame.name}
         if frame.p_com is not None:
             p = sp.ImmutableMatrix(frame.p_com)
@@ -133,11 +138,10 @@ def _density(body) -> tuple[sp.Expr, sp.Symbol | None]:
     if body.density is not None:
         density = body.density
         coordinates = {b[0] for b in bodies.region_of(body).bounds}
-        scales = [s for s in density.free_symbols if s not in coordinates]
-        if body.mass is not None and len(scales) == 1 and sp.diff(density, scales[0], 2) == 0 \
-                and density.subs(scales[0], 0) == 0:
-            return density, scales[0]
-        return density, None
+        # a scale k is a symbol the density is proportional to: k f(x)
+        scales = [s for s in density.free_symbols - coordinates
+                  if density.subs(s, 0) == 0 and sp.simplify(density - s * sp.diff(density, s)) == 0]
+        return density, (scales[0] if body.mass is not None and len(scales) == 1 else None)
     name = "lambda" if body.shape == "rod" else "rho"
     placeholder = sp.Symbol(name, positive=True)
     return placeholder, placeholder
@@ -174,7 +178,7 @@ def _numeric(problem: BodyProblem, results: dict, mass_integral: sp.Expr, mass_s
     units = dict(problem.units)
 
     def number(expr, kind):
-        value = sp.sympify(expr).subs(subs)
+        value = expr.subs(subs)
         if value.free_symbols:
             return None
         return sp.Float(sp.N(value / unit_factor(kind, units), 15), 15)

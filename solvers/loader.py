@@ -183,6 +183,9 @@ def _body(r: FieldReader, roles: _SymbolRoles) -> m.Body:
         if density is None:
             raise r.error(p, "a custom body needs its density", hint="add 'density: rho'")
         region = _region(r, p + ("region",))
+        coordinates = {bound[0] for bound in region.bounds}
+        for _, low, high in region.bounds:  # sizes of the region are lengths (or angles): positive
+            roles.mark_positive(*(s for s in (low.free_symbols | high.free_symbols) - coordinates))
     else:
         if r.has(p + ("region",)):
             raise r.error(p + ("region",), f"a {shape} is given by dimensions, not a region",

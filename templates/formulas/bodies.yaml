@@ -14,7 +14,7 @@ body.volume_element.line:
   rhs: '\lambda \, dz'
 body.mass.integral:
   lhs: 'm'
-  rhs: '\int_V <<dm>> \, dV'
+  rhs: '\int_V <<density>> \, dV'
 body.density.from_mass:
   lhs: '<<scale>>'
   rhs: '\frac{m}{V}'
