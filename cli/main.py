@@ -76,8 +76,9 @@ def validate(
         raise typer.Exit(USAGE_ERROR)
 
 
-def _register_optional_commands() -> None:
-    from . import render_command, check_command  # noqa: F401  (imported for registration)
+from . import render_command  # noqa: E402  (registration needs the app above)
+
+render_command.register(app)
 
 
 def main() -> None:  # console-script entry point

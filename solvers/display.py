@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-__all__ = ["CrossProduct", "times", "plus", "cross"]
+__all__ = ["CrossProduct", "OrderedMatAdd", "times", "plus", "cross"]
 
 
 class CrossProduct(sp.MatrixExpr):
@@ -47,9 +47,23 @@ def times(*factors: sp.Basic) -> sp.Basic:
     return sp.MatMul(*factors, evaluate=False)
 
 
+class OrderedMatAdd(sp.MatAdd):
+    """A sum of matrix terms that keeps the order it was written in (``MatAdd`` sorts)."""
+
+    def __new__(cls, *terms: sp.Basic):
+        return sp.Basic.__new__(cls, *terms)
+
+    def doit(self, **hints):
+        terms = [term.doit(**hints) if hasattr(term, "doit") else term for term in self.args]
+        total = terms[0].as_explicit() if hasattr(terms[0], "as_explicit") else terms[0]
+        for term in terms[1:]:
+            total = total + (term.as_explicit() if hasattr(term, "as_explicit") else term)
+        return sp.ImmutableMatrix(total)
+
+
 def plus(*terms: sp.Basic) -> sp.Basic:
-    """An unevaluated sum of matrix-valued terms, shown term by term."""
-    return sp.MatAdd(*terms, evaluate=False)
+    """An unevaluated sum of matrix-valued terms, shown term by term in the order given."""
+    return OrderedMatAdd(*terms)
 
 
 def cross(a: sp.Basic, b: sp.Basic) -> "CrossProduct":

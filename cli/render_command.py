@@ -1,0 +1,97 @@
+"""``robodyn render PATH...``: exercise files and folders -> one solution document."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from robodyn.cli.common import exit_on_error
+from robodyn.solvers.errors import OutputError
+
+__all__ = ["register", "collect_exercise_files"]
+
+_HELP = """Solve exercise files (and every exercise *.yaml in the folders given) and write ONE
+document: title, table of contents, then per exercise "Ejercicio N", its statement and
+"Solución N" with the worked steps, ordered by exercise number.
+
+md, tex and html go to stdout unless -o is given; with -o the file is written (figures
+next to it; `--format tex -o DIR/set.tex` makes a folder where `latexmk -pdf set.tex`
+compiles). pdf needs a TeX installation and writes -o, by default `<first folder or
+file name>.pdf` in the current folder. Answer files (top-level `student`) are skipped."""
+
+
+def collect_exercise_files(paths: list[Path]) -> list[Path]:
+    """The exercise files named or contained (``*.yaml``, not recursive) in ``paths``."""
+    from robodyn.solvers.loader import is_exercise_file
+
+    files: list[Path] = []
+    for path in paths:
+        if path.is_dir():
+            files.extend(p for p in sorted(path.glob("*.yaml")) + sorted(path.glob("*.yml"))
+                         if is_exercise_file(p))
+        elif path.exists():
+            files.append(path)
+        else:
+            raise OutputError(f"{path}: no such file or folder")
+    if not files:
+        raise OutputError("no exercise files found in " + ", ".join(map(str, paths)))
+    return files
+
+
+def _solve_all(files: list[Path]):
+    from robodyn.solvers.loader import load_exercise
+    from robodyn.solvers.solve import solve
+
+    exercises = [load_exercise(f) for f in files]
+    exercises.sort(key=lambda e: (e.number is None, e.number or 0, str(e.id)))
+    if not sys.stderr.isatty() or len(exercises) < 2:
+        return [solve(e) for e in exercises]
+    from rich.progress import Progress
+
+    solutions = []
+    with Progress(transient=True) as progress:
+        task = progress.add_task("solving", total=len(exercises))
+        for exercise in exercises:
+            progress.update(task, description=f"solving {exercise.id}")
+            solutions.append(solve(exercise))
+            progress.advance(task)
+    return solutions
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``render`` command to ``app``."""
+
+    @app.command("render", help=_HELP)
+    @exit_on_error
+    def render(
+        paths: Annotated[list[Path], typer.Argument(help="Exercise files and/or folders.")],
+        fmt: Annotated[str, typer.Option("--format", "-f",
+                                         help="md | tex | pdf | html (text: terminal).")] = "md",
+        lang: Annotated[str, typer.Option("--lang", help="es | en")] = "es",
+        out: Annotated[Optional[Path], typer.Option("-o", "--output",
+                                                    help="Output file.")] = None,
+        no_solutions: Annotated[bool, typer.Option(
+            "--no-solutions", help="Problem sheet: statements only.")] = False,
+        title: Annotated[Optional[str], typer.Option("--title", help="Document title.")] = None,
+    ) -> None:
+        from robodyn.templates.rendering import FORMATS, render_document
+
+        if fmt not in FORMATS:
+            raise OutputError(f"unknown format {fmt!r}: choose one of {', '.join(FORMATS)}")
+        if lang not in ("es", "en"):
+            raise OutputError(f"unknown language {lang!r}: choose es or en")
+        files = collect_exercise_files(paths)
+        if fmt == "pdf" and out is None:
+            out = Path.cwd() / f"{paths[0].resolve().stem or 'robodyn'}.pdf"
+        if out is not None and out.resolve() in {f.resolve() for f in files}:
+            raise OutputError(f"refusing to overwrite the input file {out}")
+        solutions = _solve_all(files)
+        result = render_document(solutions, fmt, lang, title=title,
+                                 with_solutions=not no_solutions, out=out, protect=files)
+        if out is None:
+            typer.echo(result, nl=False)
+        else:
+            typer.echo(f"wrote {result}", err=True)

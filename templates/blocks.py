@@ -1,0 +1,238 @@
+r"""Solution -> format-neutral blocks: headings, sentences, equations (LaTeX rows), texts.
+
+In: a :class:`~robodyn.solvers.steps.Solution` and the language's :class:`Catalog` (general
+formulas from ``templates/formulas/*.yaml``, prose from ``templates/i18n/<lang>/*.yaml``).
+Out: a list of :class:`Block` per exercise. Sentences keep their ``$...$`` math; equations
+are the rows of an ``aligned`` chain ``lhs &= rhs \\ &= form_1 \\ ... &= result``, already
+broken to the page width. Each format then turns blocks into its own markup.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import jinja2
+import sympy as sp
+import yaml
+
+from robodyn.solvers.model import Text
+from robodyn.solvers.notation import LatexPrinter, joint_indices, latex, symbol_parts
+from robodyn.templates.inline import sanitize_math
+from robodyn.templates.layout import TEXT_WIDTH, EntryNamer, break_form, latex_width
+
+__all__ = ["Catalog", "catalog", "Block", "Chain", "exercise_joints", "solution_blocks",
+           "fill", "missing_prose"]
+
+TEMPLATES = Path(__file__).resolve().parent
+
+
+@dataclass(frozen=True)
+class Catalog:
+    """Formulas and prose of one language, all YAML files of each folder merged."""
+
+    lang: str
+    formulas: Mapping[str, Mapping[str, str]]
+    sections: Mapping[str, str]
+    steps: Mapping[str, str]
+    notes: Mapping[str, str]
+    document: Mapping[str, str]
+
+
+def _merged(folder: Path) -> dict[str, Any]:
+    merged: dict[str, Any] = {}
+    for path in sorted(folder.glob("*.yaml")):
+        with path.open(encoding="utf-8") as handle:
+            content = yaml.safe_load(handle) or {}
+        for key, value in content.items():
+            if isinstance(value, dict) and isinstance(merged.get(key), dict):
+                merged[key] = {**merged[key], **value}
+            else:
+                merged[key] = value
+    return merged
+
+
+@functools.lru_cache(maxsize=4)
+def catalog(lang: str) -> Catalog:
+    """The formulas and the ``lang`` prose (``es`` or ``en``)."""
+    prose = _merged(TEMPLATES / "i18n" / lang)
+    return Catalog(lang=lang, formulas=_merged(TEMPLATES / "formulas"),
+                   sections=prose.get("sections", {}), steps=prose.get("steps", {}),
+                   notes=prose.get("notes", {}), document=prose.get("document", {}))
+
+
+_FILLER = jinja2.Environment(variable_start_string="<<", variable_end_string=">>",
+                             block_start_string="<%", block_end_string="%>",
+                             comment_start_string="<#", comment_end_string="#>",
+                             undefined=jinja2.StrictUndefined, autoescape=False)
+
+
+@functools.lru_cache(maxsize=1024)
+def _compiled(template: str) -> jinja2.Template:
+    return _FILLER.from_string(template)
+
+
+def fill(template: str, values: Mapping[str, Any], *, joints=None) -> str:
+    """Fill ``<<name>>`` placeholders; sympy values print as LaTeX, strings are sanitised
+    (frame names come from exercise files)."""
+    def shown(value):
+        if isinstance(value, sp.Basic):
+            return latex(value, joints=joints)
+        if isinstance(value, str):
+            return sanitize_math(value)
+        return value
+    return _compiled(template).render({k: shown(v) for k, v in values.items()})
+
+
+@dataclass(frozen=True)
+class Chain:
+    """An equation: its LaTeX rows, and the sympy pieces the terminal needs."""
+
+    rows: tuple[str, ...]
+    lhs: str | None = None
+    rhs: str | None = None
+    forms: tuple[Any, ...] = ()
+
+
+@dataclass(frozen=True)
+class Block:
+    """``kind`` is ``section``, ``sentence`` (trusted prose), ``text`` (from the exercise
+    file), ``equation`` or ``definitions`` (named matrix entries; ``text`` is "where:")."""
+
+    kind: str
+    text: str = ""
+    chain: Chain | None = None
+
+
+def exercise_joints(exercise) -> dict[sp.Symbol, str]:
+    """Joint variables with c/s notation for a robot exercise, {} otherwise."""
+    robot = getattr(getattr(exercise, "problem", None), "robot", None)
+    return joint_indices(robot.q) if robot is not None else {}
+
+
+@dataclass
+class _Builder:
+    catalog: Catalog
+    joints: Mapping[sp.Symbol, str]
+    namer: EntryNamer
+    blocks: list[Block] = field(default_factory=list)
+
+    @property
+    def printer(self) -> LatexPrinter:
+        return LatexPrinter({"joint_indices": dict(self.joints)})
+
+    def values(self, step) -> dict[str, Any]:
+        return {**dict(step.data), **dict(step.labels)}
+
+    def add_step(self, step) -> None:
+        values = self.values(step)
+        if step.is_section:
+            title = self.catalog.sections.get(step.key[len("section."):])
+            if title is not None:
+                self.blocks.append(Block("section", fill(title, values, joints=self.joints)))
+            return
+        sentence = self.catalog.steps.get(step.key)
+        if sentence:
+            self.blocks.append(Block("sentence", fill(sentence, values, joints=self.joints)))
+        for value in step.data.values():
+            if isinstance(value, Text):
+                self.blocks.append(Block("text", value.get(self.catalog.lang)))
+        formula = self.catalog.formulas.get(step.key) or {}
+        forms = list(step.forms)
+        if not formula and not forms:
+            return
+        lhs = fill(formula["lhs"], values, joints=self.joints) if formula.get("lhs") else None
+        rhs = fill(formula["rhs"], values, joints=self.joints) if formula.get("rhs") else None
+        if forms and isinstance(forms[-1], Mapping):
+            self.add_per_frame(step, formula, forms, values)
+            return
+        self.add_chain(lhs, rhs, forms)
+
+    def add_per_frame(self, step, formula, forms, values) -> None:
+        """A result by frame name (``{"1": I^1, "2": I^2}``): one chain per frame."""
+        for name, result in forms[-1].items():
+            frame_values = {**values, "frame": str(name)}
+            lhs = fill(formula.get("lhs", r"\{<<frame>>\}"), frame_values, joints=self.joints)
+            rhs = fill(formula["rhs"], frame_values, joints=self.joints) \
+                if formula.get("rhs") else None
+            earlier = [f[name] if isinstance(f, Mapping) else f for f in forms[:-1]
+                       if not isinstance(f, Mapping) or name in f]
+            self.add_chain(lhs, rhs, earlier + [result])
+
+    def add_chain(self, lhs: str | None, rhs: str | None, forms: list) -> None:
+        lhs_width = latex_width(lhs) + 2 if lhs else 0.0
+        room = TEXT_WIDTH - lhs_width
+        rows: list[str] = []
+        current = f"{lhs} &= {rhs}" if lhs and rhs else (f"{lhs} &=" if lhs else "&")
+        used = latex_width(rhs) if rhs else 0.0
+        fresh = not rhs       # the current row has no right-hand side yet
+        previous = rhs
+        definitions = []
+        printer = self.printer
+        for form in forms:
+            if isinstance(form, bool) or form in (sp.true, sp.false):
+                word = self.catalog.document.get("true" if bool(form) else "false")
+                lines, defs = [r"\text{%s}" % word], []
+            else:
+                broken = break_form(form, printer, self.namer, room)
+                lines, defs = broken.lines, broken.definitions
+            if lines[0] == previous and len(lines) == 1:
+                continue
+            previous = lines[0] if len(lines) == 1 else None
+            definitions.extend(defs)
+            glue = " " if fresh else " = "
+            if len(lines) == 1 and used + latex_width(glue + lines[0]) <= room:
+                current += glue + lines[0]
+                used += latex_width(glue + lines[0])
+                fresh = False
+                continue
+            if not fresh:
+                rows.append(current)
+                current = "&="
+            current += " " + lines[0]
+            rows.append(current)
+            rows.extend(r"&\quad " + line for line in lines[1:])
+            current, used, fresh = "&=", 0.0, True
+        if current and current not in ("&", "&="):
+            rows.append(current)
+        if rows:
+            self.blocks.append(Block("equation", chain=Chain(tuple(rows), lhs, rhs,
+                                                             tuple(forms))))
+        if definitions:
+            def_rows = []
+            for name, lines in definitions:
+                def_rows.append(f"{name} &= {lines[0]}")
+                def_rows.extend(r"&\quad " + line for line in lines[1:])
+            self.blocks.append(Block("definitions", self.catalog.document.get("where", ""),
+                                     chain=Chain(tuple(def_rows))))
+
+
+def solution_blocks(solution, lang: str) -> list[Block]:
+    """The blocks of a solution's steps and notes, in order."""
+    exercise = solution.exercise
+    taken = {symbol_parts(symbol.name)[0] for symbol in getattr(exercise, "symbols", {}).values()
+             if isinstance(symbol, sp.Symbol)}
+    builder = _Builder(catalog(lang), exercise_joints(exercise), EntryNamer(taken=taken))
+    for step in solution.steps:
+        builder.add_step(step)
+    for note in solution.notes:
+        sentence = builder.catalog.notes.get(note.key)
+        if sentence:
+            builder.blocks.append(Block("sentence", fill(sentence, dict(note.data),
+                                                         joints=builder.joints)))
+    return builder.blocks
+
+
+def missing_prose(solution, lang: str) -> list[str]:
+    """Step keys of ``solution`` that have neither a sentence nor a formula in ``lang``."""
+    prose = catalog(lang)
+    missing = []
+    for step in solution.steps:
+        if step.is_section:
+            if step.key[len("section."):] not in prose.sections:
+                missing.append(step.key)
+        elif step.key not in prose.steps and step.key not in prose.formulas:
+            missing.append(step.key)
+    return missing

@@ -1,0 +1,216 @@
+r"""Inline text for every format: prose with ``$...$`` math -> LaTeX, Markdown, HTML, terminal.
+
+In: a sentence from the i18n files (trusted LaTeX math) or text from an exercise file
+(untrusted: titles, statements, answers). Out: a string safe to place in the target format.
+
+The rule for untrusted text: ``$...$`` segments stay math, every other character is escaped
+for the format; inside math only a whitelist of commands is kept (Greek letters, accents,
+``\frac``...), any other command is shown as text (``\input`` prints as "\input"), so a file
+can never make LaTeX read or write files.
+"""
+
+from __future__ import annotations
+
+import html
+import re
+
+from robodyn.solvers.notation import GREEK
+
+__all__ = ["split_math", "sanitize_math", "tex_text", "md_text", "html_text", "plain_text",
+           "latex_to_unicode"]
+
+_MATH = re.compile(r"\$((?:[^$\\]|\\.)+?)\$", re.S)
+_ALLOWED = set(GREEK) | {
+    "dot", "ddot", "mathbf", "mathrm", "mathit", "boldsymbol", "hat", "vec", "bar", "tilde",
+    "frac", "sqrt", "times", "cdot", "cdots", "ldots", "dots", "pm", "mp", "leq", "geq", "neq",
+    "approx", "equiv", "infty", "partial", "nabla", "int", "iint", "iiint", "sum", "prod",
+    "sin", "cos", "tan", "exp", "log", "ln", "left", "right", "quad", "qquad", "text",
+    "to", "in", "forall", "exists", "circ", "prime", "perp",
+    "parallel", "mid", "ell", "limits", "operatorname", "big", "Big", "lbrace", "rbrace",
+}
+_TEX_TEXT = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "%": r"\%", "&": r"\&",
+             "#": r"\#", "_": r"\_", "^": r"\^{}", "~": r"\~{}", "$": r"\$"}
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+
+
+def split_math(text: str) -> list[tuple[bool, str]]:
+    """``[(is_math, segment), ...]`` for a text with ``$...$`` inline math."""
+    parts, position = [], 0
+    for match in _MATH.finditer(text):
+        if match.start() > position:
+            parts.append((False, text[position:match.start()]))
+        parts.append((True, match.group(1)))
+        position = match.end()
+    if position < len(text):
+        parts.append((False, text[position:]))
+    return parts
+
+
+def sanitize_math(math: str) -> str:
+    r"""Keep whitelisted commands; show any other command, ``%``, ``#``, ``&`` as text.
+
+    >>> sanitize_math(r"\theta_2 + \input{/etc/passwd}")
+    '\\theta_2 + \\backslash\\mathrm{input}\\{/etc/passwd\\}'
+    """
+    out, balanced = [], math.count("{") == math.count("}")
+    for token in re.findall(r"\\[A-Za-z]+|\\.|.", math, re.S):
+        if token.startswith("\\") and token[1:2].isalpha():
+            out.append(token if token[1:] in _ALLOWED else r"\backslash\mathrm{%s}" % token[1:])
+        elif token.startswith("\\"):
+            out.append(token if token[1] in "{},;:!| %&#_" else r"\backslash ")
+        elif token in "%#&$":
+            out.append("\\" + token)
+        elif token in "{}" and not balanced:
+            out.append("\\" + token)
+        elif token == "\n":
+            out.append(" ")
+        else:
+            out.append(token)
+    safe = "".join(out)
+    # An \input-like word right after a neutralised backslash must not brace-group its
+    # argument either: its braces were escaped above only when unbalanced, so escape them
+    # here when they follow a neutralised command.
+    return re.sub(r"(\\backslash\\mathrm\{[A-Za-z]+\})\{([^{}]*)\}", r"\1\\{\2\\}", safe)
+
+
+def tex_text(text: str, *, trusted: bool = False) -> str:
+    """Text for LaTeX: escaped outside math, math sanitised (untouched when trusted)."""
+    if trusted:
+        return text
+    parts = []
+    for is_math, segment in split_math(_CONTROL.sub("", text)):
+        if is_math:
+            parts.append(f"${sanitize_math(segment)}$")
+        else:
+            parts.append("".join(_TEX_TEXT.get(ch, ch) for ch in segment))
+    return "".join(parts)
+
+
+_MD_SPECIAL = re.compile(r"([\\`*_\[\]#|<>!])")
+
+
+def md_text(text: str, *, trusted: bool = False) -> str:
+    """Text for Markdown: specials backslash-escaped outside math, math sanitised."""
+    if trusted:
+        return text
+    parts = []
+    for is_math, segment in split_math(_CONTROL.sub("", text)):
+        if is_math:
+            parts.append(f"${sanitize_math(segment)}$")
+        else:
+            escaped = html.escape(segment, quote=False).replace("&lt;", "<").replace("&gt;", ">")
+            parts.append(_MD_SPECIAL.sub(r"\\\1", escaped))
+    return "".join(parts)
+
+
+def html_text(text: str, to_mathml, *, trusted: bool = False) -> str:
+    """Text for HTML: escaped outside math; math converted by ``to_mathml(latex)``."""
+    parts = []
+    for is_math, segment in split_math(_CONTROL.sub("", text)):
+        if is_math:
+            parts.append(to_mathml(segment if trusted else sanitize_math(segment)))
+        else:
+            parts.append(html.escape(segment))
+    return "".join(parts)
+
+
+def plain_text(text: str) -> str:
+    """Text for the terminal: control characters removed, math written in unicode."""
+    parts = []
+    for is_math, segment in split_math(_CONTROL.sub("", text)):
+        parts.append(latex_to_unicode(segment) if is_math else segment)
+    return "".join(parts)
+
+
+# -- LaTeX -> unicode, for formulas and inline math on the terminal ----------------------
+_GREEK_UNICODE = dict(zip(
+    "alpha beta gamma delta epsilon varepsilon zeta eta theta vartheta iota kappa lambda mu "
+    "nu xi pi rho sigma tau upsilon phi varphi chi psi omega Gamma Delta Theta Lambda Xi Pi "
+    "Sigma Upsilon Phi Psi Omega".split(),
+    "αβγδϵεζηθϑικλμνξπρστυϕφχψωΓΔΘΛΞΠΣΥΦΨΩ"))
+_SYMBOLS = {"times": "×", "cdot": "·", "ldots": "…", "dots": "…", "cdots": "⋯", "int": "∫",
+            "partial": "∂", "sum": "Σ", "infty": "∞", "quad": "  ", "qquad": "    ",
+            "pm": "±", "leq": "≤", "geq": "≥", "neq": "≠", "approx": "≈", "to": "→",
+            "in": "∈", "{": "{", "}": "}", ",": " ", ";": " ", " ": " ", "!": "",
+            "left": "", "right": "", "limits": "", "cos": "cos", "sin": "sin", "%": "%",
+            "&": "&", "#": "#", "_": "_", "lbrace": "{", "rbrace": "}", "backslash": "\\"}
+_SUPER = dict(zip("0123456789+-=()nTiCe", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿᵀⁱᶜᵉ"))
+_SUB = dict(zip("0123456789+-=()aeoxhklmnpstij", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₒₓₕₖₗₘₙₚₛₜᵢⱼ"))
+
+
+def _script(content: str, table: dict[str, str], mark: str) -> str:
+    if content and all(ch in table for ch in content):
+        return "".join(table[ch] for ch in content)
+    return f"{mark}{content}" if len(content) == 1 or content.isalnum() else f"{mark}({content})"
+
+
+class _Reader:
+    def __init__(self, tex: str):
+        self.tokens = re.findall(r"\\[A-Za-z]+|\\.|\s+|.", tex, re.S)
+        self.index = 0
+
+    def group(self) -> str:
+        """The next argument (braced group or one token), converted."""
+        while self.index < len(self.tokens) and self.tokens[self.index].isspace():
+            self.index += 1
+        if self.index >= len(self.tokens):
+            return ""
+        if self.tokens[self.index] != "{":
+            return self.convert_one()
+        depth, start = 0, self.index
+        while self.index < len(self.tokens):
+            token = self.tokens[self.index]
+            depth += token == "{"
+            depth -= token == "}"
+            self.index += 1
+            if depth == 0:
+                break
+        inner = _Reader("".join(self.tokens[start + 1:self.index - 1]))
+        return inner.convert()
+
+    def convert_one(self) -> str:
+        token = self.tokens[self.index]
+        self.index += 1
+        if token.isspace():
+            return " "
+        if token in ("^", "_"):
+            content = self.group().strip()
+            return _script(content, _SUPER if token == "^" else _SUB, token)
+        if token == "{":
+            self.index -= 1
+            return self.group()
+        if token == "&":
+            return ""
+        if not token.startswith("\\"):
+            return token
+        name = token[1:]
+        if name in ("dot", "ddot"):
+            return self.group() + ("\u0307" if name == "dot" else "\u0308")
+        if name in ("mathbf", "mathrm", "text", "mathit", "boldsymbol", "operatorname"):
+            return self.group()
+        if name == "frac":
+            top, bottom = self.group(), self.group()
+            wrap = lambda s: s if len(s) <= 1 or s.isalnum() else f"({s})"
+            return f"{wrap(top)}/{wrap(bottom)}"
+        if name == "sqrt":
+            return f"√({self.group()})"
+        if name in ("begin", "end"):
+            environment = self.group()
+            return "[" if name == "begin" and "matrix" in environment else (
+                "]" if "matrix" in environment else "")
+        if name == "\\":
+            return "; "
+        if name in _GREEK_UNICODE:
+            return _GREEK_UNICODE[name]
+        return _SYMBOLS.get(name, name)
+
+    def convert(self) -> str:
+        out = []
+        while self.index < len(self.tokens):
+            out.append(self.convert_one())
+        return "".join(out)
+
+
+def latex_to_unicode(tex: str) -> str:
+    r"""Terminal form of a LaTeX formula: ``\dot{\omega}_{2}^{2}`` -> ``ω̇₂²``."""
+    return re.sub(r" {2,}", " ", _Reader(tex).convert()).strip()
