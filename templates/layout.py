@@ -222,10 +222,10 @@ class _Breaker:
         return lines
 
     def sum_lines(self, node, width: float) -> list[str]:
-        if isinstance(node, sp.Add):
-            terms = self.printer._as_ordered_terms(node)
-        else:
+        if isinstance(node, sp.MatAdd):  # a display sum: keep the order it was written in
             terms = list(node.args)
+        else:
+            terms = self.printer._as_ordered_terms(node)
         pieces: list[str] = []
         for index, term in enumerate(terms):
             sign = ""
