@@ -76,9 +76,10 @@ def validate(
         raise typer.Exit(USAGE_ERROR)
 
 
-from . import render_command  # noqa: E402  (registration needs the app above)
+from . import check_command, render_command  # noqa: E402  (registration needs the app above)
 
 render_command.register(app)
+check_command.register(app)
 
 
 def main() -> None:  # console-script entry point

@@ -1,0 +1,136 @@
+"""``robodyn check``: grade students' answer files against solved exercises.
+
+Thin: read the options, solve the keys once, run the batch, print a table (or JSON),
+write the gradebook and the feedback documents. Exit 0 when the run completed, whatever
+the grades; 2 for unusable arguments (no answers, no key, an unreadable key file).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from enum import Enum
+from pathlib import Path
+from typing import Annotated, List, Optional
+
+import typer
+
+from robodyn.solvers.errors import ExerciseError
+
+from .common import exit_on_error
+
+__all__ = ["register"]
+
+
+class CheckFormat(str, Enum):
+    table = "table"
+    json = "json"
+
+
+class CheckLanguage(str, Enum):
+    es = "es"
+    en = "en"
+
+
+_VERDICT_STYLE = {"correct": "green", "partial": "yellow", "incorrect": "red", "invalid": "magenta"}
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``check`` command to ``app``."""
+
+    @app.command()
+    @exit_on_error
+    def check(
+        answers: Annotated[List[Path], typer.Argument(help="Answer files (YAML, one per student, or class CSV) or folders of them.")],
+        key: Annotated[List[Path], typer.Option("--key", "-k", help="Exercise files or folders: the answer key (solved once).")] = [],  # noqa: B006
+        gradebook: Annotated[Optional[Path], typer.Option("--gradebook", help="Write a CSV: student_id, student_name, exercise, item, verdict, score, max_score.")] = None,
+        feedback: Annotated[Optional[Path], typer.Option("--feedback", help="Folder for one Markdown feedback document per student (<student_id>.md).")] = None,
+        format: Annotated[CheckFormat, typer.Option("--format", "-f", help="table: a table on the terminal; json: the JSON contract.")] = CheckFormat.table,
+        jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", min=1, help="Processes checking files at once (default: the number of CPUs).")] = None,
+        lang: Annotated[CheckLanguage, typer.Option("--lang", "-l", help="Language of the feedback.")] = CheckLanguage.es,
+    ) -> None:
+        """Check students' answers: a verdict per item, feedback naming the mistake, a gradebook."""
+        from robodyn.solvers.answers import answer_files
+        from robodyn.solvers.checking import Settings, check_batch, load_keys
+        from robodyn.solvers.gradebook import report_to_data, write_feedback, write_gradebook
+
+        if not key:
+            raise ExerciseError(None, "no answer key: give --key with exercise files or folders",
+                                hint="e.g. robodyn check answers/ --key exercises/unidad05")
+        files = answer_files(answers)
+        if not files:
+            raise ExerciseError(None, "no answer files found in " + ", ".join(map(str, answers)),
+                                hint="answer files are .yaml with 'student:' or .csv")
+        keys = load_keys(key)
+        if not keys:
+            raise ExerciseError(None, "no exercise files found in " + ", ".join(map(str, key)),
+                                hint="--key takes exercise .yaml files or folders of them")
+        with _progress() as advance:
+            report = check_batch(files, keys, jobs=jobs, progress=advance,
+                                 settings=Settings(latex_answers=feedback is not None))
+        if gradebook is not None:
+            write_gradebook(gradebook, report)
+        if feedback is not None:
+            write_feedback(feedback, report, lang.value)
+        if format is CheckFormat.json:
+            typer.echo(json.dumps(report_to_data(report, lang.value), ensure_ascii=False, indent=2))
+        else:
+            _print_table(report, lang.value)
+            for error in report.errors:
+                typer.echo(f"error: {error}", err=True)
+
+
+class _progress:
+    """A rich progress bar on stderr when it is a terminal; otherwise nothing."""
+
+    def __enter__(self):
+        self._bar = None
+        if not sys.stderr.isatty() or os.environ.get("TERM") == "dumb":
+            return None
+        from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+        self._bar = Progress("[progress.description]{task.description}", BarColumn(), MofNCompleteColumn(),
+                             TimeRemainingColumn(), console=Console(stderr=True), transient=True)
+        self._task = None
+
+        def advance(done: int, total: int) -> None:
+            if self._task is None:
+                self._bar.start()
+                self._task = self._bar.add_task("check", total=total)
+            self._bar.update(self._task, completed=done)
+
+        return advance
+
+    def __exit__(self, *exc):
+        if self._bar is not None:
+            self._bar.stop()
+        return False
+
+
+def _print_table(report, lang: str) -> None:
+    from rich.console import Console
+    from rich.markup import escape
+    from rich.table import Table
+
+    from robodyn.solvers.feedback import describe_all, prose
+    from robodyn.solvers.gradebook import score_text
+
+    words = prose(lang)
+    heading, verdicts = words["table"], words["verdicts"]
+    table = Table(title=heading["title"], show_lines=False)
+    for column in ("student", "exercise", "item", "verdict", "score", "feedback"):
+        table.add_column(heading[column], overflow="fold", no_wrap=column in ("exercise", "item"))
+    for student in report.students:
+        who = f"{student.id} {student.name}".strip()
+        for n, item in enumerate(student.items):
+            remarks = "; ".join(filter(None, (describe_all(item.diagnoses, lang, "text", item.joints),
+                                              describe_all(item.notes, lang, "text", item.joints))))
+            style = _VERDICT_STYLE[item.verdict]
+            table.add_row(escape(who) if n == 0 else "", escape(item.exercise), escape(item.item),
+                          f"[{style}]{verdicts[item.verdict]}[/{style}]",
+                          f"{score_text(item.score)}/{score_text(item.max_score)}", escape(remarks))
+        table.add_row("", "", f"[bold]{heading['total']}[/bold]", "",
+                      f"[bold]{score_text(student.score)}/{score_text(student.max_score)}[/bold]", "",
+                      end_section=True)
+    Console(soft_wrap=False, width=None if sys.stdout.isatty() else 160).print(table)
