@@ -499,6 +499,9 @@ class _Parser:
             return self.symbols[letters[0]]
         if name.full in _UNSUPPORTED_FUNCTIONS:
             raise self.error(f"unknown function '{name.full}'", token.pos)
+        squeezed = _squeezed(name.full)
+        if squeezed != name.full and squeezed in self.symbols:
+            return self.symbols[squeezed]  # a textbook subscript written plainly: m_2 is m2
         if self.new_symbol is not None:
             symbol = self.created[name.full] = self.new_symbol(name.full)
             return symbol
@@ -607,13 +610,19 @@ class _Parser:
         return value
 
 
+def _squeezed(name: str) -> str:
+    """``m_1`` -> ``m1``, ``theta_2_dot`` -> ``theta2_dot``: underscores dropped, the
+    derivative suffix kept."""
+    stem, dot, suffix = name.rpartition("_d")
+    core, ending = (stem, dot + suffix) if dot and suffix in ("ot", "dot") else (name, "")
+    return core.replace("_", "") + ending
+
+
 def _suggestion(name: str, symbols: Mapping[str, sp.Basic]) -> str:
     """A hint for an unknown name: ``m_1`` -> m1, ``m3g`` -> m3*g (when those are known)."""
     if not symbols:
         return ""
-    stem, dot, suffix = name.rpartition("_d")
-    core, ending = (stem, dot + suffix) if dot and suffix in ("ot", "dot") else (name, "")
-    squeezed = core.replace("_", "") + ending
+    squeezed = _squeezed(name)
     if squeezed != name and squeezed in symbols:
         return f" (did you mean '{squeezed}'?)"
     if len(name) <= 40:

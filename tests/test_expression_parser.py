@@ -90,9 +90,11 @@ def test_glued_names_are_one_unknown_symbol():
     assert later.position == 7
 
 
-def test_underscored_name_hints_at_the_exercise_symbol():
-    error = error_of("m_1*g")
-    assert "unknown symbol 'm_1'" in error.message and "'m1'" in error.message
+def test_plain_textbook_subscript_reads_as_the_exercise_symbol():
+    # students write m_1 for m1 and theta_2_dot for theta2_dot without LaTeX
+    assert parse("m_1*g") == m1 * g
+    assert parse("theta_2_dot") == theta2_dot
+    assert "unknown symbol 'q_9'" in error_of("q_9").message
 
 
 def test_functions_must_be_called_and_known():
