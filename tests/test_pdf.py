@@ -25,10 +25,10 @@ def _pdf_text(path: Path) -> str:
 
 @needs_tex
 def test_unit05_set_compiles_with_headings_in_order_and_no_overfull_boxes(tmp_path):
-    from robodyn.solvers.loader import load_exercise
+    from robodyn.solvers.loader import is_exercise_file, load_exercise
     from robodyn.solvers.solve import solve
 
-    exercises = sorted((load_exercise(p) for p in EXERCISES.glob("*.yaml")),
+    exercises = sorted((load_exercise(p) for p in EXERCISES.glob("*.yaml") if is_exercise_file(p)),
                        key=lambda e: e.number)
     solutions = [solve(e) for e in exercises]
     source = render_document(solutions, "tex", "es", out=tmp_path / "set.tex")
