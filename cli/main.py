@@ -76,10 +76,11 @@ def validate(
         raise typer.Exit(USAGE_ERROR)
 
 
-from . import check_command, render_command  # noqa: E402  (registration needs the app above)
+from . import check_command, export_command, render_command  # noqa: E402  (needs the app above)
 
 render_command.register(app)
 check_command.register(app)
+export_command.register(app)
 
 
 def main() -> None:  # console-script entry point

@@ -339,6 +339,8 @@ def _robot(r: FieldReader, roles: _SymbolRoles, needs_dynamics: bool) -> m.Robot
         if isinstance(rest, sp.Symbol):
             roles.mark_positive(rest)
     tool = _tool(r, p + ("tool",), angles) if r.has(p + ("tool",)) else None
+    if tool is not None:
+        roles.mark_positive(tool.a, tool.d)
     force = moment = sp.ImmutableMatrix([0, 0, 0])
     if r.has(p + ("tool_wrench",)):
         wp = p + ("tool_wrench",)

@@ -1,0 +1,113 @@
+"""Timings of the robot solver (a table on stdout; not a test).
+
+Rows:
+- seed exercise 11 (RRRR, all symbolic): the whole solution -- kinematics, Jacobians,
+  energies, readable tau, M, C, G, skew-symmetry and every step;
+- seed exercise 10 (PRR, all symbolic), Newton-Euler, same scope;
+- Puma 560 with numeric geometry (symbolic in q, q̇, q̈): tau, M, C, G;
+- peer: sympy.physics.mechanics (Kane's method) on the planar elbow arm, for scale.
+
+Puma 560 data: Peter Corke's Robotics Toolbox for Python, ``roboticstoolbox/models/DH/
+Puma560.py`` (standard DH, SI units, "Armstrong, Khatib, Burdick 1986" kinematics with
+Corke's 1996 dynamic parameters). Decimals are taken as exact rationals.
+
+Run: ``.venv/bin/python bench/bench_robots.py``
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import sympy as sp
+
+from robodyn.solvers.model import Exercise, Link, Robot, RobotProblem, Text
+from robodyn.solvers.robot_solver import solve_robot
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+
+
+def puma560() -> Robot:
+    r = sp.Rational
+    a = [0, r("0.4318"), r("0.0203"), 0, 0, 0]
+    d = [0, 0, r("0.15005"), r("0.4318"), 0, 0]
+    alpha = [sp.pi / 2, 0, -sp.pi / 2, sp.pi / 2, -sp.pi / 2, 0]
+    mass = [0, r("17.4"), r("4.8"), r("0.82"), r("0.34"), r("0.09")]
+    com = [[0, 0, 0], [r("-0.3638"), r("0.006"), r("0.2275")], [r("-0.0203"), r("-0.0141"), r("0.070")],
+           [0, r("0.019"), 0], [0, 0, 0], [0, 0, r("0.032")]]
+    inertia = [[0, r("0.35"), 0], [r("0.13"), r("0.524"), r("0.539")], [r("0.066"), r("0.086"), r("0.0125")],
+               [r("1.8e-3"), r("1.3e-3"), r("1.8e-3")], [r("0.3e-3"), r("0.4e-3"), r("0.3e-3")],
+               [r("0.15e-3"), r("0.15e-3"), r("0.04e-3")]]
+    links = []
+    for i in range(6):
+        q = sp.Symbol(f"q{i + 1}", real=True)
+        links.append(Link("revolute", q, alpha[i], a[i], d[i], q, sp.S.Zero, sp.S(mass[i]),
+                          sp.ImmutableMatrix(com[i]), sp.ImmutableMatrix(sp.diag(*inertia[i]))))
+    return Robot("standard", tuple(links), sp.ImmutableMatrix([0, 0, -r("9.81")]))
+
+
+def _exercise(robot, method, want):
+    return Exercise("bench", None, Text("bench"), Text(""), "robot", RobotProblem(robot, method, tuple(want)))
+
+
+def _timed(label, fn):
+    start = time.perf_counter()
+    detail = fn()
+    return label, time.perf_counter() - start, detail
+
+
+def _mechanics_planar_elbow():
+    """Kane's method in sympy.physics.mechanics on the planar 2R (mass matrix + forcing)."""
+    from sympy.physics import mechanics as me
+    q1, q2 = me.dynamicsymbols("q1 q2")
+    u1, u2 = me.dynamicsymbols("u1 u2")
+    l1, lc1, lc2, m1, m2, g, I1, I2 = sp.symbols("l1 lc1 lc2 m1 m2 g I1 I2", positive=True)
+    N = me.ReferenceFrame("N")
+    A = N.orientnew("A", "Axis", (q1, N.z))
+    B = A.orientnew("B", "Axis", (q2, A.z))
+    A.set_ang_vel(N, u1 * N.z)
+    B.set_ang_vel(A, u2 * A.z)
+    O = me.Point("O")
+    O.set_vel(N, 0)
+    C1 = O.locatenew("C1", lc1 * A.x)
+    J = O.locatenew("J", l1 * A.x)
+    C2 = J.locatenew("C2", lc2 * B.x)
+    C1.v2pt_theory(O, N, A)
+    J.v2pt_theory(O, N, A)
+    C2.v2pt_theory(J, N, B)
+    bodies = [me.RigidBody("a", C1, A, m1, (me.inertia(A, 0, 0, I1), C1)),
+              me.RigidBody("b", C2, B, m2, (me.inertia(B, 0, 0, I2), C2))]
+    loads = [(C1, -m1 * g * N.y), (C2, -m2 * g * N.y)]
+    kane = me.KanesMethod(N, q_ind=[q1, q2], u_ind=[u1, u2],
+                          kd_eqs=[q1.diff() - u1, q2.diff() - u2])
+    kane.kanes_equations(bodies, loads)
+    return sp.simplify(kane.mass_matrix), sp.simplify(kane.forcing)
+
+
+def main() -> None:
+    from test_newton_euler import planar_2r
+    from test_seed_robots import e10_robot, e11_robot
+    all_wants = ("kinematics", "jacobians", "energies", "dynamics", "matrices", "skew_symmetry")
+    rows = [
+        _timed("seed e11 RRRR, symbolic, EL: everything + steps",
+               lambda: len(solve_robot(_exercise(e11_robot(), "euler-lagrange", all_wants)).steps)),
+        _timed("seed e10 PRR, symbolic, NE: everything + steps",
+               lambda: len(solve_robot(_exercise(e10_robot(), "newton-euler", all_wants)).steps)),
+        _timed("planar 2R, symbolic, both methods",
+               lambda: len(solve_robot(_exercise(planar_2r("modified"), "both", all_wants)).steps)),
+        _timed("Puma 560, numeric geometry, NE: tau, M, C, G",
+               lambda: len(solve_robot(_exercise(puma560(), "newton-euler",
+                                                 ("dynamics", "matrices"))).steps)),
+        _timed("peer: sympy.physics.mechanics Kane, planar 2R (M, forcing)",
+               lambda: (_mechanics_planar_elbow(), "M, forcing")[1]),
+    ]
+    width = max(len(r[0]) for r in rows)
+    print(f"{'case':<{width}}  {'seconds':>8}  detail")
+    for label, seconds, detail in rows:
+        print(f"{label:<{width}}  {seconds:8.2f}  {detail} {'steps' if isinstance(detail, int) else ''}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,125 @@
+"""Throughput of exported τ code against Pinocchio's rnea, one process, one table.
+
+Puma 560 (exercises/robots/puma560.yaml) exported to NumPy and to C (gcc -O2), evaluated
+over 10^5 random states:
+- NumPy module, one batched call on (B, 6) arrays;
+- C, a loop over the states inside C (a small driver compiled with the export), i.e. the
+  cost of one ``robodyn_tau`` call without any Python around it;
+- Pinocchio ``pin.rnea`` called per state from a Python loop (binding overhead included)
+  on the same robot built by tests/oracles/pinocchio_dh.py; its C++ cost per call is that
+  time minus a Python-loop-with-a-trivial-binding-call baseline (reported as an estimate).
+Run: ``python bench/bench_throughput.py [--states 100000]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ctypes
+import importlib.util
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+
+DRIVER = r"""
+#include <time.h>
+#include "robot.h"
+double robodyn_bench_loop(const double *q, const double *qd, const double *qdd, double *tau, long count)
+{
+    struct timespec start, stop;
+    clock_gettime(CLOCK_MONOTONIC, &start);
+    for (long k = 0; k < count; ++k)
+        robodyn_tau(q + 6 * k, qd + 6 * k, qdd + 6 * k, tau + 6 * k);
+    clock_gettime(CLOCK_MONOTONIC, &stop);
+    return (stop.tv_sec - start.tv_sec) + 1e-9 * (stop.tv_nsec - start.tv_nsec);
+}
+"""
+
+
+def _pointer(array: np.ndarray):
+    return array.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--states", type=int, default=100_000)
+    args = parser.parse_args()
+    import pinocchio as pin
+    from test_codegen import PUMA   # the Robotics Toolbox table typed for the tests
+    from oracles.pinocchio_dh import build_model, inverse_dynamics
+    from robodyn.solvers import codegen
+    from robodyn.solvers.fast_dynamics import fast_model
+    from robodyn.solvers.loader import load_exercise
+
+    problem = load_exercise(ROOT / "exercises" / "robots" / "puma560.yaml").problem
+    model = fast_model(problem.robot, problem.values)
+    B = args.states
+    rng = np.random.default_rng(0)
+    q, qd, qdd = (np.ascontiguousarray(rng.uniform(-2, 2, size=(B, 6))) for _ in range(3))
+    rows = []
+    with tempfile.TemporaryDirectory() as folder:
+        folder = Path(folder)
+        (folder / "puma.py").write_text(codegen.python_module(model))
+        spec = importlib.util.spec_from_file_location("puma_bench", folder / "puma.py")
+        puma = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(puma)
+        code, header = codegen.c_sources(model, "robot.h")
+        (folder / "robot.c").write_text(code + DRIVER.replace('#include "robot.h"', ""))
+        (folder / "robot.h").write_text(header)
+        subprocess.run(["gcc", "-O2", "-std=c99", "-Wall", "-Werror", "-D_POSIX_C_SOURCE=199309L",
+                        "-shared", "-fPIC", "-o", str(folder / "librobot.so"),
+                        str(folder / "robot.c"), "-lm"], check=True)
+        library = ctypes.CDLL(str(folder / "librobot.so"))
+        library.robodyn_bench_loop.restype = ctypes.c_double
+
+        start = time.perf_counter()
+        tau_numpy = puma.tau(q, qd, qdd)
+        numpy_time = time.perf_counter() - start
+        rows.append(("robodyn NumPy, one batched call", numpy_time))
+        # The same code on cache-sized chunks: the arrays of the temporaries stay in L2.
+        chunk = 2048
+        start = time.perf_counter()
+        chunked = np.concatenate([puma.tau(q[k:k + chunk], qd[k:k + chunk], qdd[k:k + chunk])
+                                  for k in range(0, B, chunk)])
+        rows.append((f"robodyn NumPy, batched calls of {chunk} states", time.perf_counter() - start))
+        assert np.array_equal(chunked, tau_numpy)
+
+        tau_c = np.zeros((B, 6))
+        c_time = library.robodyn_bench_loop(_pointer(q), _pointer(qd), _pointer(qdd),
+                                            _pointer(tau_c), ctypes.c_long(B))
+        rows.append(("robodyn C, loop in C", c_time))
+
+        pin_model = build_model(PUMA)
+        data = pin_model.createData()
+        start = time.perf_counter()
+        tau_pin = np.empty((B, 6))
+        for k in range(B):
+            tau_pin[k] = pin.rnea(pin_model, data, q[k], qd[k], qdd[k])
+        pin_time = time.perf_counter() - start
+        rows.append(("Pinocchio rnea, Python loop", pin_time))
+        start = time.perf_counter()
+        for k in range(B):
+            pin_model.nq   # a trivial binding access: the loop's own overhead
+        baseline = time.perf_counter() - start
+        rows.append(("Pinocchio rnea, C++ estimate (loop minus baseline)", max(pin_time - baseline, 1e-12)))
+
+    error = max(np.abs(tau_numpy - tau_pin).max(), np.abs(tau_c - tau_pin).max())
+    check = inverse_dynamics(PUMA, q[0], qd[0], qdd[0])
+    assert np.allclose(tau_numpy[0], check, atol=1e-9), "exported code disagrees with Pinocchio"
+    reference = pin_time
+    print(f"Puma 560, {B} states; max |tau - Pinocchio| = {error:.2e}")
+    print("| code | total | per state | states/s | vs Pinocchio (Python loop) |")
+    print("|---|---|---|---|---|")
+    for label, seconds in rows:
+        print(f"| {label} | {seconds:.4f} s | {1e6 * seconds / B:.3f} µs | {B / seconds:,.0f} "
+              f"| {reference / seconds:.1f}× |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,105 @@
+"""``robodyn export FILE --lang python|c|octave``: a robot exercise -> code for τ, M, C, G."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from enum import Enum
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from robodyn.cli.common import exit_on_error
+from robodyn.solvers.errors import OutputError
+
+__all__ = ["register", "Lang"]
+
+_HELP = """Write the dynamic model of a robot exercise as code: tau(q, qd, qdd), M(q),
+C(q, qd) (the Christoffel matrix) and G(q), with tau = M qdd + C qd + G.
+
+Parameters fixed by the exercise's `values` are baked in; every symbol left free becomes a
+parameter: Python keyword arguments, a trailing `const double params[]` in C and a last
+`params` argument in Octave, in the order the file's header comment lists.
+
+python: a NumPy-only module; each function takes (N,) or batched (B, N) arrays.
+c: PATH and PATH with suffix .h (C99, libm only): void robodyn_tau(q, qd, qdd, tau),
+robodyn_M(q, M) (row-major N x N), robodyn_C(q, qd, C), robodyn_G(q, G).
+octave: PATH is a folder (made if missing) with robodyn_tau.m, robodyn_M.m, robodyn_C.m,
+robodyn_G.m. --prefix replaces `robodyn_` in C and Octave names.
+
+Without -o, python and c print one self-contained file to stdout; octave needs -o.
+Files are written atomically and never over the exercise file."""
+
+
+class Lang(str, Enum):
+    python = "python"
+    c = "c"
+    octave = "octave"
+
+
+def _write(path: Path, text: str, protected: Path) -> None:
+    """Write ``text`` to ``path`` through a temporary file in the same folder."""
+    if path.resolve() == protected.resolve():
+        raise OutputError(f"{path}: refusing to overwrite the exercise file")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as stream:
+            stream.write(text)
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
+        raise
+
+
+def _model(file: Path):
+    from robodyn.solvers.fast_dynamics import fast_model
+    from robodyn.solvers.loader import load_exercise
+    from robodyn.solvers.model import RobotProblem
+
+    exercise = load_exercise(file)
+    if not isinstance(exercise.problem, RobotProblem):
+        raise OutputError(f"{file}: only robot exercises can be exported (kind is {exercise.kind})")
+    return fast_model(exercise.problem.robot, exercise.problem.values)
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``export`` command to ``app``."""
+
+    @app.command(help=_HELP)
+    @exit_on_error
+    def export(
+        file: Annotated[Path, typer.Argument(help="A robot exercise YAML file.")],
+        lang: Annotated[Lang, typer.Option("--lang", help="python, c or octave.")] = Lang.python,
+        output: Annotated[Optional[Path], typer.Option("--output", "-o", help="File to write (python, c) or folder (octave); stdout if absent (python, c).")] = None,
+        prefix: Annotated[str, typer.Option("--prefix", help="Replaces 'robodyn_' in C and Octave function names.")] = "robodyn_",
+    ) -> None:
+        from robodyn.solvers import codegen
+
+        if lang is not Lang.python and not (prefix.isidentifier() and prefix.isascii()):
+            raise OutputError(f"--prefix '{prefix}' is not a valid C/Octave identifier start")
+        if lang is Lang.octave and output is None:
+            raise OutputError("--lang octave writes one file per function: give a folder with -o")
+        model = _model(file)
+        source = file.name
+        if lang is Lang.python:
+            text = codegen.python_module(model, source)
+            if output is None:
+                typer.echo(text, nl=False)
+            else:
+                _write(output, text, file)
+        elif lang is Lang.c:
+            if output is None:
+                typer.echo(codegen.c_single_file(model, prefix, source), nl=False)
+                return
+            header = output.with_suffix(".h")
+            code, header_text = codegen.c_sources(model, header.name, prefix, source)
+            _write(header, header_text, file)
+            _write(output, code, file)
+        else:
+            for name, text in codegen.octave_files(model, prefix, source).items():
+                _write(output / name, text, file)
+        if output is not None:
+            typer.echo(f"wrote {output}", err=True)
