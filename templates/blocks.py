@@ -94,6 +94,7 @@ class Chain:
     lhs: str | None = None
     rhs: str | None = None
     forms: tuple[Any, ...] = ()
+    table: tuple[tuple[str, ...], tuple[tuple, ...]] | None = None   # (columns, rows) of a table
 
 
 @dataclass(frozen=True)
@@ -140,6 +141,9 @@ class _Builder:
             if isinstance(value, Text):
                 self.blocks.append(Block("text", value.get(self.catalog.lang)))
         formula = self.catalog.formulas.get(step.key) or {}
+        if "columns" in formula and "rows" in step.data:
+            self.add_table(formula["columns"], step.data["rows"])
+            return
         forms = list(step.forms)
         if not formula and not forms:
             return
@@ -149,6 +153,17 @@ class _Builder:
             self.add_per_frame(step, formula, forms, values)
             return
         self.add_chain(lhs, rhs, forms)
+
+    def add_table(self, columns, rows) -> None:
+        """A table of values (the DH parameters) as an ``array`` with a header row."""
+        printer = self.printer
+        header = " & ".join(columns)
+        body = [" & ".join(cell if isinstance(cell, str) else printer.doprint(cell) for cell in row)
+                for row in rows]
+        spec = "c|" + "c" * (len(columns) - 1)
+        tex = (r"\begin{array}{%s} %s \\ \hline %s \end{array}"
+               % (spec, header, r" \\ ".join(body)))
+        self.blocks.append(Block("equation", chain=Chain((tex,), table=(tuple(columns), tuple(rows)))))
 
     def add_per_frame(self, step, formula, forms, values) -> None:
         """A result by frame name (``{"1": I^1, "2": I^2}``): one chain per frame."""

@@ -23,7 +23,7 @@ import jinja2
 from markupsafe import Markup
 
 from robodyn.solvers.errors import OutputError
-from robodyn.solvers.notation import unicode_block
+from robodyn.solvers.notation import latex, unicode_block
 from robodyn.templates import figures
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
@@ -61,8 +61,24 @@ def _visible_width(text: str) -> int:
     return sum(0 if unicodedata.combining(ch) else 1 for ch in text)
 
 
+def _text_table(table, joints) -> str:
+    """A table (the DH parameters) in aligned columns for the terminal."""
+    columns, rows = table
+    cells = [[latex_to_unicode(c) for c in columns]]
+    cells += [[c if isinstance(c, str) else latex_to_unicode(latex(c, joints=joints)) for c in row]
+              for row in rows]
+    widths = [max(_visible_width(row[k]) for row in cells) for k in range(len(columns))]
+
+    def line(row):
+        return "  ".join(cell + " " * (width - _visible_width(cell)) for cell, width in zip(row, widths))
+    rule = "  ".join("─" * width for width in widths)
+    return "\n".join([line(cells[0]), rule] + [line(row) for row in cells[1:]])
+
+
 def _text_chain(chain, joints) -> str:
     """A chain for the terminal: ``lhs = rhs`` then ``= form`` lines under the ``=``."""
+    if chain.table is not None:
+        return _text_table(chain.table, joints)
     head = latex_to_unicode(chain.lhs) if chain.lhs else ""
     lines = [f"{head} = {latex_to_unicode(chain.rhs)}"] if chain.rhs else []
     indent = " " * (_visible_width(head) + 1)

@@ -5,9 +5,9 @@
 
 # --- kinematics -------------------------------------------------------------------------
 kin.dh_table.modified:
-  lhs: 'i \quad \alpha_{i-1} \quad a_{i-1} \quad d_i \quad \theta_i'
+  columns: ['i', '\alpha_{i-1}', 'a_{i-1}', 'd_i', '\theta_i']
 kin.dh_table.standard:
-  lhs: 'i \quad \theta_i \quad d_i \quad a_i \quad \alpha_i'
+  columns: ['i', '\alpha_i', 'a_i', 'd_i', '\theta_i']
 kin.link_transform.modified:
   lhs: 'T_{<<i>>}^{<<p>>}'
   rhs: 'R_X(\alpha_{<<p>>}) \, D_X(a_{<<p>>}) \, R_Z(\theta_{<<i>>}) \, D_Z(d_{<<i>>})'
