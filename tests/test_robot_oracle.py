@@ -125,3 +125,32 @@ def test_puma_560_matches_pinocchio():
     from bench_robots import puma560
     robot = puma560()
     _compare(robot, _solve(robot), {}, states=3)
+
+
+def _six_joint_robot(seed: int, convention: str, n: int = 6) -> DHRobot:
+    """A random serial arm as real tables have them: twists 0, ±90° or 180°, a few link
+    lengths, mixed joint types, random masses, centres of mass and full inertia tensors."""
+    rng = np.random.default_rng(seed)
+
+    def tensor():
+        A = rng.uniform(-0.3, 0.3, (3, 3))
+        return tuple(map(tuple, (A @ A.T + 0.05 * np.eye(3)).round(3)))
+
+    links = tuple(
+        DHLink(str(rng.choice(["revolute", "revolute", "prismatic"])),
+               float(rng.choice([0, np.pi / 2, -np.pi / 2, np.pi])), float(rng.choice([0, 0.3, 0.45])),
+               float(rng.choice([0, 0.2, 0.1])), 0.0, float(rng.uniform(0.5, 3)),
+               tuple(rng.uniform(-0.2, 0.2, 3).round(3)), tensor())
+        for _ in range(n))
+    return DHRobot(convention, links)
+
+
+# Up to six joints in both conventions (the issue's random robots): the readable path on
+# realistic tables, against Pinocchio. Generic-angle twists are left to the 3-joint test above.
+@pytest.mark.parametrize("seed, convention, n", [(3, "modified", 6), (5, "modified", 6),
+                                                 (5, "standard", 6), (4, "standard", 5)])
+def test_random_six_joint_arms_match_pinocchio(seed, convention, n):
+    dh = _six_joint_robot(seed, convention, n)
+    assert len({link.joint for link in dh.links}) == 2 or n < 6  # both joint types appear
+    robot = _model_from_oracle(dh)
+    _compare(robot, _solve(robot), {}, states=3, oracle=dh)
