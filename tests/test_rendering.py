@@ -20,8 +20,9 @@ HOSTILE = r"\input{/etc/passwd} 100% & #1 <script>alert(1)</script>"
 
 def _golden(name: str, text: str) -> None:
     path = GOLDEN / name
-    if os.environ.get("ROBODYN_UPDATE_GOLDEN") == "1" or not path.exists():
+    if os.environ.get("ROBODYN_UPDATE_GOLDEN") == "1":
         path.write_text(text, encoding="utf-8")
+    assert path.exists(), f"no golden file {name}; create it with ROBODYN_UPDATE_GOLDEN=1"
     assert text == path.read_text(encoding="utf-8"), (
         f"{name} changed; review and regenerate with ROBODYN_UPDATE_GOLDEN=1")
 
@@ -156,3 +157,17 @@ def test_render_unknown_format_is_a_usage_error(tmp_path):
     _copy_exercises(tmp_path, ["u05-e01.yaml"])
     result = CliRunner().invoke(_app(), ["render", str(tmp_path), "--format", "docx"])
     assert result.exit_code == 2 and "unknown format" in result.stderr
+
+
+UNIT = Path(__file__).resolve().parents[1] / "exercises" / "unidad05"
+
+
+@pytest.mark.parametrize("lang", ["es", "en"])
+@pytest.mark.parametrize("fmt", ["md", "tex"])
+@pytest.mark.parametrize("exercise", ["u05-e08", "u05-e10"])
+def test_unit05_exercise_from_its_file_matches_golden(exercise, fmt, lang):
+    # the whole chain, file -> loader -> solver -> renderer, for one body and one robot
+    from robodyn.solvers.loader import load_exercise
+    from robodyn.solvers.solve import solve
+    solution = solve(load_exercise(UNIT / f"{exercise}.yaml"))
+    _golden(f"{exercise}.{lang}.{fmt}", render_solution(solution, fmt, lang))
