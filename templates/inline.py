@@ -73,17 +73,19 @@ def sanitize_math(math: str) -> str:
     return re.sub(r"(\\backslash\\mathrm\{[A-Za-z]+\})\{([^{}]*)\}", r"\1\\{\2\\}", safe)
 
 
+def _escaped_outside_math(text: str, escape) -> str:
+    """``escape`` applied to the text between ``$...$`` segments; the math is sanitised."""
+    parts = []
+    for is_math, segment in split_math(_CONTROL.sub("", text)):
+        parts.append(f"${sanitize_math(segment)}$" if is_math else escape(segment))
+    return "".join(parts)
+
+
 def tex_text(text: str, *, trusted: bool = False) -> str:
     """Text for LaTeX: escaped outside math, math sanitised (untouched when trusted)."""
     if trusted:
         return text
-    parts = []
-    for is_math, segment in split_math(_CONTROL.sub("", text)):
-        if is_math:
-            parts.append(f"${sanitize_math(segment)}$")
-        else:
-            parts.append("".join(_TEX_TEXT.get(ch, ch) for ch in segment))
-    return "".join(parts)
+    return _escaped_outside_math(text, lambda segment: "".join(_TEX_TEXT.get(ch, ch) for ch in segment))
 
 
 _MD_SPECIAL = re.compile(r"([\\`*_\[\]#|<>!])")
@@ -93,14 +95,11 @@ def md_text(text: str, *, trusted: bool = False) -> str:
     """Text for Markdown: specials backslash-escaped outside math, math sanitised."""
     if trusted:
         return text
-    parts = []
-    for is_math, segment in split_math(_CONTROL.sub("", text)):
-        if is_math:
-            parts.append(f"${sanitize_math(segment)}$")
-        else:
-            escaped = html.escape(segment, quote=False).replace("&lt;", "<").replace("&gt;", ">")
-            parts.append(_MD_SPECIAL.sub(r"\\\1", escaped))
-    return "".join(parts)
+
+    def escape(segment: str) -> str:
+        escaped = html.escape(segment, quote=False).replace("&lt;", "<").replace("&gt;", ">")
+        return _MD_SPECIAL.sub(r"\\\1", escaped)
+    return _escaped_outside_math(text, escape)
 
 
 def html_text(text: str, to_mathml, *, trusted: bool = False) -> str:
