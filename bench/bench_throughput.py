@@ -2,13 +2,14 @@
 
 Puma 560 (exercises/robots/puma560.yaml) exported to NumPy and to C (gcc -O2), evaluated
 over 10^5 random states:
-- NumPy module, one batched call on (B, 6) arrays;
+- NumPy module, one batched call on (B, 6) arrays (the module works through the batch in
+  cache-sized chunks itself), and one call per state for the single-state overhead;
 - C, a loop over the states inside C (a small driver compiled with the export), i.e. the
   cost of one ``robodyn_tau`` call without any Python around it;
 - Pinocchio ``pin.rnea`` called per state from a Python loop (binding overhead included)
   on the same robot built by tests/oracles/pinocchio_dh.py; its C++ cost per call is that
   time minus a Python-loop-with-a-trivial-binding-call baseline (reported as an estimate).
-Run: ``python bench/bench_throughput.py [--states 100000]``.
+Every row is the best of three runs. Run: ``python bench/bench_throughput.py [--states 100000]``.
 """
 
 from __future__ import annotations
@@ -40,6 +41,19 @@ double robodyn_bench_loop(const double *q, const double *qd, const double *qdd, 
     return (stop.tv_sec - start.tv_sec) + 1e-9 * (stop.tv_nsec - start.tv_nsec);
 }
 """
+
+
+REPEATS = 3
+
+
+def best_of(run) -> float:
+    """The least wall time of REPEATS runs of ``run()`` (the others were disturbed)."""
+    times = []
+    for _ in range(REPEATS):
+        start = time.perf_counter()
+        run()
+        times.append(time.perf_counter() - start)
+    return min(times)
 
 
 def _pointer(array: np.ndarray):
@@ -78,35 +92,34 @@ def main() -> None:
         library = ctypes.CDLL(str(folder / "librobot.so"))
         library.robodyn_bench_loop.restype = ctypes.c_double
 
-        start = time.perf_counter()
         tau_numpy = puma.tau(q, qd, qdd)
-        numpy_time = time.perf_counter() - start
-        rows.append(("robodyn NumPy, one batched call", numpy_time))
-        # The same code on cache-sized chunks: the arrays of the temporaries stay in L2.
-        chunk = 2048
-        start = time.perf_counter()
-        chunked = np.concatenate([puma.tau(q[k:k + chunk], qd[k:k + chunk], qdd[k:k + chunk])
-                                  for k in range(0, B, chunk)])
-        rows.append((f"robodyn NumPy, batched calls of {chunk} states", time.perf_counter() - start))
-        assert np.array_equal(chunked, tau_numpy)
+        rows.append((f"robodyn NumPy, one batched call (chunks of {puma.CHUNK} inside)",
+                     best_of(lambda: puma.tau(q, qd, qdd))))
+        # One NumPy call per state: the per-call cost a single-state user pays.
+        few = min(B, 2_000)
+        rows.append((f"robodyn NumPy, one call per state (first {few})",
+                     best_of(lambda: [puma.tau(q[k], qd[k], qdd[k]) for k in range(few)]) * B / few))
 
         tau_c = np.zeros((B, 6))
-        c_time = library.robodyn_bench_loop(_pointer(q), _pointer(qd), _pointer(qdd),
-                                            _pointer(tau_c), ctypes.c_long(B))
-        rows.append(("robodyn C, loop in C", c_time))
+        rows.append(("robodyn C, loop in C", min(
+            library.robodyn_bench_loop(_pointer(q), _pointer(qd), _pointer(qdd), _pointer(tau_c),
+                                       ctypes.c_long(B)) for _ in range(REPEATS))))
 
         pin_model = build_model(PUMA)
         data = pin_model.createData()
-        start = time.perf_counter()
         tau_pin = np.empty((B, 6))
-        for k in range(B):
-            tau_pin[k] = pin.rnea(pin_model, data, q[k], qd[k], qdd[k])
-        pin_time = time.perf_counter() - start
+
+        def pinocchio_loop():
+            for k in range(B):
+                tau_pin[k] = pin.rnea(pin_model, data, q[k], qd[k], qdd[k])
+
+        def baseline_loop():
+            for k in range(B):
+                pin_model.nq   # a trivial binding access: the loop's own overhead
+
+        pin_time = best_of(pinocchio_loop)
         rows.append(("Pinocchio rnea, Python loop", pin_time))
-        start = time.perf_counter()
-        for k in range(B):
-            pin_model.nq   # a trivial binding access: the loop's own overhead
-        baseline = time.perf_counter() - start
+        baseline = best_of(baseline_loop)
         rows.append(("Pinocchio rnea, C++ estimate (loop minus baseline)", max(pin_time - baseline, 1e-12)))
 
     error = max(np.abs(tau_numpy - tau_pin).max(), np.abs(tau_c - tau_pin).max())

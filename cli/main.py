@@ -37,6 +37,12 @@ class SolveFormat(str, Enum):
     tex = "tex"
 
 
+class Form(str, Enum):
+    auto = "auto"
+    readable = "readable"
+    cse = "cse"
+
+
 class Language(str, Enum):
     es = "es"
     en = "en"
@@ -48,9 +54,10 @@ def solve(
     file: Annotated[Path, typer.Argument(help="An exercise YAML file.")],
     format: Annotated[SolveFormat, typer.Option("--format", "-f", help="text: results and steps on the terminal; json: the JSON contract; md/tex: the step-by-step solution.")] = SolveFormat.text,
     lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the prose.")] = Language.es,
+    form: Annotated[Form, typer.Option("--form", help="Robots' dynamic model: readable (as a teacher writes it), cse (temporaries, then results) or auto (cse beyond 4 joints).")] = Form.auto,
 ) -> None:
     """Solve one exercise and print its results with every intermediate step."""
-    solution = solve_exercise(load_exercise(file))
+    solution = solve_exercise(load_exercise(file), form=form.value)
     if format is SolveFormat.json:
         typer.echo(json.dumps(solution_to_data(solution), ensure_ascii=False, indent=2))
         return

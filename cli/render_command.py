@@ -41,14 +41,14 @@ def collect_exercise_files(paths: list[Path]) -> list[Path]:
     return files
 
 
-def _solve_all(files: list[Path]):
+def _solve_all(files: list[Path], form: str = "auto"):
     from robodyn.solvers.loader import load_exercise
     from robodyn.solvers.solve import solve
 
     exercises = [load_exercise(f) for f in files]
     exercises.sort(key=lambda e: (e.number is None, e.number or 0, str(e.id)))
     if not sys.stderr.isatty() or len(exercises) < 2:
-        return [solve(e) for e in exercises]
+        return [solve(e, form=form) for e in exercises]
     from rich.progress import Progress
 
     solutions = []
@@ -56,7 +56,7 @@ def _solve_all(files: list[Path]):
         task = progress.add_task("solving", total=len(exercises))
         for exercise in exercises:
             progress.update(task, description=f"solving {exercise.id}")
-            solutions.append(solve(exercise))
+            solutions.append(solve(exercise, form=form))
             progress.advance(task)
     return solutions
 
@@ -76,6 +76,8 @@ def register(app: typer.Typer) -> None:
         no_solutions: Annotated[bool, typer.Option(
             "--no-solutions", help="Problem sheet: statements only.")] = False,
         title: Annotated[Optional[str], typer.Option("--title", help="Document title.")] = None,
+        form: Annotated[str, typer.Option("--form", help="Robots' dynamic model: readable, cse "
+                                          "(temporaries, then results) or auto (cse beyond 4 joints).")] = "auto",
     ) -> None:
         from robodyn.templates.rendering import FORMATS, render_document
 
@@ -83,12 +85,15 @@ def register(app: typer.Typer) -> None:
             raise OutputError(f"unknown format {fmt!r}: choose one of {', '.join(FORMATS)}")
         if lang not in ("es", "en"):
             raise OutputError(f"unknown language {lang!r}: choose es or en")
+        from robodyn.solvers.robot_solver import FORMS
+        if form not in FORMS:
+            raise OutputError(f"unknown form {form!r}: choose one of {', '.join(FORMS)}")
         files = collect_exercise_files(paths)
         if fmt == "pdf" and out is None:
             out = Path.cwd() / f"{paths[0].resolve().stem or 'robodyn'}.pdf"
         if out is not None and out.resolve() in {f.resolve() for f in files}:
             raise OutputError(f"refusing to overwrite the input file {out}")
-        solutions = _solve_all(files)
+        solutions = _solve_all(files, form)
         result = render_document(solutions, fmt, lang, title=title,
                                  with_solutions=not no_solutions, out=out, protect=files)
         if out is None:

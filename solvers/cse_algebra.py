@@ -54,6 +54,16 @@ def _is_trivial(expr: sp.Expr) -> bool:
     return expr.is_Mul and len(args) == 2 and args[0] is sp.S.NegativeOne and args[1].is_Symbol
 
 
+def _negative(expr: sp.Expr) -> bool:
+    """A product with a negative coefficient, or a sum of such terms only."""
+    if expr.is_Mul:
+        coefficient = expr.args[0]
+        return coefficient.is_Number and coefficient < 0
+    if expr.is_Add:
+        return all((term < 0) if term.is_Number else _negative(term) for term in expr.args)
+    return False
+
+
 class Program:
     """An ordered list of assignments; :meth:`name` adds one (or reuses an equal one)."""
 
@@ -68,6 +78,10 @@ class Program:
         expr = sp.sympify(expr) if not isinstance(expr, sp.Basic) else expr
         if _is_trivial(expr):
             return expr
+        if _negative(expr):
+            # Name the positive form: -t is then free where it is used (a subtraction),
+            # where naming -2*a or -a - b would cost a negation of its own.
+            return -self.name(-expr)
         known = self._names.get(expr)
         if known is not None:
             return known
@@ -100,8 +114,30 @@ class Program:
 
 
 # -- 3-vectors as tuples (much cheaper than sympy matrices for small, sparse work) -------------
+# Exact zeros and ones are sympy singletons: skipping them by identity saves most of the
+# sympy arithmetic of a numeric DH table (half the entries of R and p are 0 or ±1).
+_ZERO, _ONE = sp.S.Zero, sp.S.One
+
+
+def _mul(a: sp.Expr, b: sp.Expr) -> sp.Expr:
+    if a is _ZERO or b is _ZERO:
+        return _ZERO
+    if a is _ONE:
+        return b
+    if b is _ONE:
+        return a
+    return a * b
+
+
+def _sum(terms) -> sp.Expr:
+    terms = [t for t in terms if t is not _ZERO]
+    if not terms:
+        return _ZERO
+    return terms[0] if len(terms) == 1 else sp.Add(*terms)
+
+
 def add(*vectors: Vec) -> Vec:
-    return tuple(sp.Add(*parts) for parts in zip(*vectors))
+    return tuple(_sum(parts) for parts in zip(*vectors))
 
 
 def sub(u: Vec, v: Vec) -> Vec:
@@ -109,24 +145,26 @@ def sub(u: Vec, v: Vec) -> Vec:
 
 
 def scale(k: sp.Expr, v: Vec) -> Vec:
-    return (k * v[0], k * v[1], k * v[2])
+    return (_mul(k, v[0]), _mul(k, v[1]), _mul(k, v[2]))
 
 
 def cross(u: Vec, v: Vec) -> Vec:
-    return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+    return (_sum((_mul(u[1], v[2]), -_mul(u[2], v[1]))),
+            _sum((_mul(u[2], v[0]), -_mul(u[0], v[2]))),
+            _sum((_mul(u[0], v[1]), -_mul(u[1], v[0]))))
 
 
 def cross_z(u: Vec) -> Vec:
     """u × z for z = (0, 0, 1)."""
-    return (u[1], -u[0], sp.S.Zero)
+    return (u[1], -u[0], _ZERO)
 
 
 def matvec(R: Sequence[Sequence[sp.Expr]], v: Vec) -> Vec:
-    return tuple(sp.Add(*(R[i][j] * v[j] for j in range(3))) for i in range(3))
+    return tuple(_sum(_mul(R[i][j], v[j]) for j in range(3)) for i in range(3))
 
 
 def matTvec(R: Sequence[Sequence[sp.Expr]], v: Vec) -> Vec:
-    return tuple(sp.Add(*(R[j][i] * v[j] for j in range(3))) for i in range(3))
+    return tuple(_sum(_mul(R[j][i], v[j]) for j in range(3)) for i in range(3))
 
 
 # -- counting and printing -----------------------------------------------------------------

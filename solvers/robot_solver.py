@@ -21,7 +21,7 @@ from robodyn.solvers.newton_euler import newton_euler
 from robodyn.solvers.readable import readable, readable_matrix, vanishes
 from robodyn.solvers.steps import Note, Solution
 
-__all__ = ["solve_robot", "DETAILED_MAX_JOINTS"]
+__all__ = ["solve_robot", "DETAILED_MAX_JOINTS", "FORMS"]
 
 DETAILED_MAX_JOINTS = 4   # beyond this, steps record results only (no substituted forms)
 
@@ -30,13 +30,25 @@ def _dynamics_wanted(want: set[str]) -> bool:
     return bool(want & {"dynamics", "matrices", "skew_symmetry"})
 
 
-def solve_robot(exercise: Exercise) -> Solution:
-    """Solve ``exercise`` (a robot problem); see the module docstring for what comes out."""
+FORMS = ("auto", "readable", "cse")
+
+
+def solve_robot(exercise: Exercise, form: str = "auto") -> Solution:
+    """Solve ``exercise`` (a robot problem); see the module docstring for what comes out.
+
+    ``form`` chooses how τ, M, C, G are written: ``readable`` (collected, trig-simplified,
+    as a teacher writes them), ``cse`` (temporaries, then results: for big robots) or
+    ``auto`` (readable up to DETAILED_MAX_JOINTS joints, CSE beyond).
+    """
     problem = exercise.problem
     if not isinstance(problem, RobotProblem):
         raise TypeError("solve_robot needs a RobotProblem")
+    if form not in FORMS:
+        raise ValueError(f"form must be one of {FORMS}")
     robot, want, method = problem.robot, set(problem.want), problem.method
     n = len(robot.links)
+    if form == "cse" or (form == "auto" and n > DETAILED_MAX_JOINTS):
+        return _solve_cse(exercise, robot, want)
     detailed = n <= DETAILED_MAX_JOINTS
     grouping = grouping_symbols(robot)
     kin = forward_kinematics(robot)
@@ -104,6 +116,24 @@ def solve_robot(exercise: Exercise) -> Solution:
 
     numeric = _numeric(results, problem.values, robot) if problem.values else {}
     return Solution(exercise, results, tuple(steps), numeric, tuple(notes))
+
+
+def _solve_cse(exercise: Exercise, robot, want: set[str]) -> Solution:
+    """Kinematics as usual (results only), dynamics in CSE form from the fast path."""
+    from robodyn.solvers.cse_solution import cse_results
+
+    results, steps = {}, []
+    if want & {"kinematics", "jacobians"}:
+        kin = forward_kinematics(robot)
+        steps += [s for s in kinematics_steps(robot, kin, jacobians=False, detailed=False)
+                  if "kinematics" in want]
+        if "kinematics" in want:
+            results["T"] = dict(zip(kin.names, kin.link_T))
+            results["T0"] = dict(zip(kin.names, kin.T0))
+            results["com0"] = dict(zip(kin.names, kin.com0))
+    dynamic, dynamic_steps, notes, numeric = cse_results(robot, exercise.problem.values, want)
+    results.update(dynamic)
+    return Solution(exercise, results, tuple(steps + dynamic_steps), numeric, tuple(notes))
 
 
 def _numeric(results: dict, values, robot) -> dict:

@@ -15,8 +15,9 @@ def solve_concept(exercise: Exercise) -> Solution:
                     steps=(Step("concept.answer", data={"text": problem.answer}),))
 
 
-def solve(exercise: Exercise) -> Solution:
-    """Solve any exercise; the solver is chosen by the problem's type."""
+def solve(exercise: Exercise, *, form: str = "auto") -> Solution:
+    """Solve any exercise; the solver is chosen by the problem's type. ``form`` (robots):
+    ``auto``, ``readable`` or ``cse`` (see :func:`robodyn.solvers.robot_solver.solve_robot`)."""
     if isinstance(exercise.problem, ConceptProblem):
         return solve_concept(exercise)
     if isinstance(exercise.problem, BodyProblem):
@@ -24,5 +25,5 @@ def solve(exercise: Exercise) -> Solution:
         return solve_body(exercise)
     if isinstance(exercise.problem, RobotProblem):
         from .robot_solver import solve_robot
-        return solve_robot(exercise)
+        return solve_robot(exercise, form)
     raise TypeError(f"no solver for {type(exercise.problem).__name__}")

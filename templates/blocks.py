@@ -95,6 +95,7 @@ class Chain:
     rhs: str | None = None
     forms: tuple[Any, ...] = ()
     table: tuple[tuple[str, ...], tuple[tuple, ...]] | None = None   # (columns, rows) of a table
+    assignments: tuple[tuple[str, Any], ...] | None = None   # (lhs LaTeX, expr) rows of a CSE form
 
 
 @dataclass(frozen=True)
@@ -144,6 +145,9 @@ class _Builder:
         if "columns" in formula and "rows" in step.data:
             self.add_table(formula["columns"], step.data["rows"])
             return
+        if "assignments" in step.data:
+            self.add_assignments(formula, step.data["assignments"], step.data["outputs"])
+            return
         forms = list(step.forms)
         if not formula and not forms:
             return
@@ -164,6 +168,23 @@ class _Builder:
         tex = (r"\begin{array}{%s} %s \\ \hline %s \end{array}"
                % (spec, header, r" \\ ".join(body)))
         self.blocks.append(Block("equation", chain=Chain((tex,), table=(tuple(columns), tuple(rows)))))
+
+    def add_assignments(self, formula, assignments, outputs) -> None:
+        """The CSE form: one row per temporary, then one per nonzero output entry."""
+        printer = self.printer
+        pairs = [(printer.doprint(temp), expr) for temp, expr in assignments]
+        vector = outputs.cols == 1
+        for i in range(outputs.rows):
+            for j in range(outputs.cols):
+                if outputs[i, j] != 0:
+                    labels = {"i": i + 1, "j": j + 1} if not vector else {"i": i + 1}
+                    pairs.append((fill(formula["entry"], labels, joints=self.joints), outputs[i, j]))
+        rows = []
+        for lhs, expr in pairs:
+            lines = break_form(expr, printer, self.namer, TEXT_WIDTH - latex_width(lhs) - 2).lines
+            rows.append(f"{lhs} &= {lines[0]}")
+            rows.extend(r"&\quad " + line for line in lines[1:])
+        self.blocks.append(Block("equation", chain=Chain(tuple(rows), assignments=tuple(pairs))))
 
     def add_per_frame(self, step, formula, forms, values) -> None:
         """A result by frame name (``{"1": I^1, "2": I^2}``): one chain per frame."""

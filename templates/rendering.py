@@ -79,6 +79,9 @@ def _text_chain(chain, joints) -> str:
     """A chain for the terminal: ``lhs = rhs`` then ``= form`` lines under the ``=``."""
     if chain.table is not None:
         return _text_table(chain.table, joints)
+    if chain.assignments is not None:
+        return "\n".join(f"{latex_to_unicode(lhs)} = {latex_to_unicode(latex(expr, joints=joints))}"
+                         for lhs, expr in chain.assignments)
     head = latex_to_unicode(chain.lhs) if chain.lhs else ""
     lines = [f"{head} = {latex_to_unicode(chain.rhs)}"] if chain.rhs else []
     indent = " " * (_visible_width(head) + 1)

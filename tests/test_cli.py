@@ -69,3 +69,20 @@ def test_console_script_prints_no_traceback_for_a_bad_file(tmp_path):
     completed = subprocess.run([str(robodyn), "solve", str(bad)], capture_output=True, text=True)
     assert completed.returncode == 2
     assert completed.stderr.strip() == f"error: {bad}:3: byte 0xff is not UTF-8 (hint: save the file as UTF-8)"
+
+
+def test_form_cse_shows_temporaries_then_results_and_json_carries_them():
+    path = str(UNIT / "u05-e10.yaml")
+    text = runner.invoke(app, ["solve", path, "--form", "cse"])
+    assert text.exit_code == 0, text.output
+    assert "t₁ = " in text.stdout and "τ₁ = " in text.stdout and "M₁₁ = " in text.stdout
+    data = json.loads(runner.invoke(app, ["solve", path, "--form", "cse", "--format", "json"]).stdout)
+    temporaries = data["results"]["cse"]["tau"]["temporaries"]
+    assert temporaries[0][0] == "t1" and len(data["results"]["tau"]) == 3
+    readable = json.loads(runner.invoke(app, ["solve", path, "--format", "json"]).stdout)
+    assert "cse" not in readable["results"]
+
+
+def test_unknown_form_is_a_usage_error():
+    result = runner.invoke(app, ["solve", str(UNIT / "u05-e10.yaml"), "--form", "short"])
+    assert result.exit_code == 2

@@ -184,3 +184,27 @@ def test_octave_files_run_and_match_pinocchio(tmp_path):
                             check=True, capture_output=True, text=True)
     G = np.array([float(v) for v in result.stdout.split()])
     np.testing.assert_allclose(G, gravity_vector(PUMA, q), atol=TOLERANCE)
+
+
+def test_generated_python_batch_across_chunks_matches_single_states_and_pinocchio(tmp_path):
+    # More states than one kernel chunk, angles near ±pi where tan(q/2) is large (cos and
+    # sin come from the half-angle tangent): every state must still be Pinocchio's.
+    path = tmp_path / "puma.py"
+    path.write_text(codegen.python_module(exercise_model("robots/puma560.yaml")))
+    puma = import_module(path)
+    count = puma.CHUNK + 3
+    q, qd, qdd = states(6, count, seed=17)
+    q[-1] = [math.pi, -math.pi, math.pi - 1e-9, -math.pi + 1e-12, 3 * math.pi, 0.0]
+    q[puma.CHUNK] = [1e-15, -1e-15, math.pi / 2, -math.pi / 2, 2 * math.pi, -3.0]
+    tau, M = puma.tau(q, qd, qdd), puma.M(q)
+    assert tau.shape == (count, 6) and M.shape == (count, 6, 6)
+    for k in (0, puma.CHUNK - 1, puma.CHUNK, count - 1):
+        np.testing.assert_allclose(tau[k], inverse_dynamics(PUMA, q[k], qd[k], qdd[k]), atol=TOLERANCE)
+        np.testing.assert_allclose(tau[k], puma.tau(q[k], qd[k], qdd[k]), atol=1e-12)
+        np.testing.assert_allclose(M[k], mass_matrix(PUMA, q[k]), atol=TOLERANCE)
+    # One configuration broadcast against a batch of velocities.
+    G = puma.G(q[0])
+    C = puma.C(q[0], qd[:3])
+    assert C.shape == (3, 6, 6)
+    np.testing.assert_allclose(C[2], coriolis_matrix(PUMA, q[0], qd[2]), atol=TOLERANCE)
+    np.testing.assert_allclose(G, gravity_vector(PUMA, q[0]), atol=TOLERANCE)

@@ -147,3 +147,35 @@ def test_real_arm_exercise_files_load(name):
         for part in (link.a, link.d, link.mass, link.com, link.inertia):
             names |= {sym.name for sym in part.free_symbols} - {link.q.name}
     assert names <= {sym.name for sym in exercise.problem.values}
+
+
+def test_puma_560_tau_fits_in_360_operations_after_cse():
+    # SYMORO's customized Newton-Euler gives the Puma's tau in about 340 operations; the
+    # count is sympy count_ops over assignments + outputs, deterministic (not a timing).
+    exercise = load_exercise(EXERCISES / "robots" / "puma560.yaml")
+    model = fast_model(exercise.problem.robot, exercise.problem.values)
+    assert model.tau.operations() <= 360
+
+
+def test_parallel_axes_and_a_slider_between_them_match_pinocchio():
+    # Joints 1-2-3 revolute with zero twist (grouped as c12, c123), then a slider along a
+    # parallel axis and one more revolute joint: the regrouped inertias of every link and
+    # the grouped rotations must still give Pinocchio's tau, M, C and G.
+    from oracles.pinocchio_dh import DHLink
+    inertia = np.array([[0.3, 0.01, -0.02], [0.01, 0.2, 0.03], [-0.02, 0.03, 0.1]])
+    dh = DHRobot("modified", (
+        DHLink("revolute", 0.0, 0.0, 0.1, 0.2, 2.0, (0.1, 0.05, 0.02), inertia),
+        DHLink("revolute", 0.0, 0.5, 0.0, -0.4, 1.5, (0.2, -0.03, 0.01), 0.5 * inertia),
+        DHLink("revolute", 0.0, 0.4, 0.05, 0.0, 1.0, (0.15, 0.02, -0.04), 0.3 * inertia),
+        DHLink("prismatic", 0.0, 0.3, 0.1, 0.3, 0.8, (0.01, 0.02, 0.1), 0.2 * inertia),
+        DHLink("revolute", math.pi / 2, 0.05, 0.0, 0.0, 0.5, (0.0, 0.01, 0.03), 0.1 * inertia),
+    ), gravity=(0.0, -9.81, 0.0))
+    model = fast_model(robot_from_dh(dh))
+    rng = np.random.default_rng(11)
+    q, qd, qdd = rng.uniform(-2, 2, size=(3, 5))
+    env = state_env(model, q, qd, qdd)
+    np.testing.assert_allclose(evaluate(model.tau, env).ravel(), inverse_dynamics(dh, q, qd, qdd),
+                               atol=TOLERANCE)
+    np.testing.assert_allclose(evaluate(model.M, env), mass_matrix(dh, q), atol=TOLERANCE)
+    np.testing.assert_allclose(evaluate(model.C, env), coriolis_matrix(dh, q, qd), atol=TOLERANCE)
+    np.testing.assert_allclose(evaluate(model.G, env).ravel(), gravity_vector(dh, q), atol=TOLERANCE)

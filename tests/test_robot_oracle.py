@@ -21,8 +21,8 @@ TOL = 1e-9
 WANT = ("dynamics", "matrices")
 
 
-def _solve(robot: Robot, method="newton-euler"):
-    return solve_robot(exercise(robot, method, want=WANT)).results
+def _solve(robot: Robot, method="newton-euler", form="readable"):
+    return solve_robot(exercise(robot, method, want=WANT), form).results
 
 
 def _parameters(robot: Robot) -> list[sp.Symbol]:
@@ -154,3 +154,14 @@ def test_random_six_joint_arms_match_pinocchio(seed, convention, n):
     assert len({link.joint for link in dh.links}) == 2 or n < 6  # both joint types appear
     robot = _model_from_oracle(dh)
     _compare(robot, _solve(robot), {}, states=3, oracle=dh)
+
+
+@pytest.mark.parametrize("seed, convention, n", [(5, "modified", 6), (4, "standard", 5)])
+def test_big_robots_solve_in_cse_form_by_default_and_match_pinocchio(seed, convention, n):
+    # auto form: beyond four joints the model comes from the fast path (temporaries, then results)
+    dh = _six_joint_robot(seed, convention, n)
+    robot = _model_from_oracle(dh)
+    results = solve_robot(exercise(robot, "newton-euler", want=WANT)).results
+    assert set(results["cse"]) == {"tau", "M", "C", "G"}
+    assert results["cse"]["tau"]["temporaries"]
+    _compare(robot, results, {}, states=3, oracle=dh)

@@ -193,3 +193,13 @@ fact.skew.holds:
 fact.skew.fails:
   lhs: '(\dot{M} - 2C)^T'
   rhs: '\neq -(\dot{M} - 2C)'
+
+# --- CSE form (solvers/cse_solution.py): an entry of each output ---------------------------
+fast.block.tau:
+  entry: '\tau_{<<i>>}'
+fast.block.M:
+  entry: 'M_{<<i>><<j>>}'
+fast.block.C:
+  entry: 'C_{<<i>><<j>>}'
+fast.block.G:
+  entry: 'G_{<<i>>}'

@@ -1,5 +1,6 @@
 # Prose of the robot steps (English).
 sections:
+  fast.cse: "Dynamic model in common-subexpression form"
   robot.kinematics: "Forward kinematics"
   robot.jacobians: "Centres of mass and Jacobians"
   ne.outward: "Outward iterations"
@@ -75,8 +76,13 @@ steps:
   fact.Mdot_minus_2C: "and that:"
   fact.skew.holds: "so the skew-symmetry property holds."
   fact.skew.fails: "so the skew-symmetry property does not hold."
+  fast.block.tau: "The joint torques follow from the Newton-Euler equations, naming every common subexpression (first the auxiliary variables, then the result):"
+  fast.block.M: "The inertia matrix, column by column with unit accelerations:"
+  fast.block.C: "The Coriolis and centrifugal matrix, consistent with the Christoffel symbols:"
+  fast.block.G: "and the gravity vector:"
 notes:
   note.methods_agree: "The Newton-Euler and Euler-Lagrange equations give the same result."
   note.methods_differ: "The Newton-Euler and Euler-Lagrange equations disagree: check the robot's data."
   note.skew_symmetric: "The matrix $\\dot{M} - 2C$ is skew-symmetric."
   note.not_skew_symmetric: "The matrix $\\dot{M} - 2C$ is not skew-symmetric."
+  note.cse_form: "The model is given in common-subexpression form, since the expanded form would be unreadable for a robot of this size; $C$ comes from the Christoffel symbols."

@@ -1,5 +1,6 @@
 # Prose of the robot steps, in the voice of the source document (Spanish).
 sections:
+  fast.cse: "Modelo dinámico en forma de subexpresiones comunes"
   robot.kinematics: "Cinemática directa"
   robot.jacobians: "Centros de masa y Jacobianos"
   ne.outward: "Iteraciones externas"
@@ -75,8 +76,13 @@ steps:
   fact.Mdot_minus_2C: "y que:"
   fact.skew.holds: "por lo que se cumple la propiedad de antisimetría."
   fact.skew.fails: "por lo que no se cumple la propiedad de antisimetría."
+  fast.block.tau: "Los pares de las articulaciones se obtienen con las ecuaciones de Newton-Euler, nombrando cada subexpresión común (primero las variables auxiliares, luego el resultado):"
+  fast.block.M: "La matriz de inercia, columna a columna con aceleraciones unitarias:"
+  fast.block.C: "La matriz de Coriolis y fuerzas centrífugas, coherente con los símbolos de Christoffel:"
+  fast.block.G: "y el vector de gravedad:"
 notes:
   note.methods_agree: "Las ecuaciones de Newton-Euler y de Euler-Lagrange dan el mismo resultado."
   note.methods_differ: "Las ecuaciones de Newton-Euler y de Euler-Lagrange no dan el mismo resultado: revise los datos del robot."
   note.skew_symmetric: "La matriz $\\dot{M} - 2C$ es antisimétrica."
   note.not_skew_symmetric: "La matriz $\\dot{M} - 2C$ no es antisimétrica."
+  note.cse_form: "El modelo se presenta en forma de subexpresiones comunes, pues la forma desarrollada sería ilegible para un robot de este tamaño; $C$ se obtiene de los símbolos de Christoffel."
