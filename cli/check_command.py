@@ -52,7 +52,7 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Check students' answers: a verdict per item, feedback naming the mistake, a gradebook."""
         from robodyn.solvers.answers import answer_files
-        from robodyn.solvers.checking import Settings, check_batch, load_keys
+        from robodyn.solvers.checking import Settings, check_batch, key_files, load_keys
         from robodyn.solvers.gradebook import report_to_data, write_feedback, write_gradebook
 
         if not key:
@@ -69,10 +69,11 @@ def register(app: typer.Typer) -> None:
         with _progress() as advance:
             report = check_batch(files, keys, jobs=jobs, progress=advance,
                                  settings=Settings(latex_answers=feedback is not None))
+        inputs = [*files, *key_files(key)]
         if gradebook is not None:
-            write_gradebook(gradebook, report)
+            write_gradebook(gradebook, report, protect=inputs)
         if feedback is not None:
-            write_feedback(feedback, report, lang.value)
+            write_feedback(feedback, report, lang.value, protect=inputs)
         if format is CheckFormat.json:
             typer.echo(json.dumps(report_to_data(report, lang.value), ensure_ascii=False, indent=2))
         else:

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from enum import Enum
 from pathlib import Path
 from typing import Annotated, Optional
@@ -11,6 +9,7 @@ from typing import Annotated, Optional
 import typer
 
 from robodyn.cli.common import exit_on_error
+from robodyn.solvers.output_files import write_atomic
 from robodyn.solvers.errors import OutputError
 
 __all__ = ["register", "Lang"]
@@ -39,19 +38,8 @@ class Lang(str, Enum):
 
 
 def _write(path: Path, text: str, protected: Path) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same folder."""
-    if path.resolve() == protected.resolve():
-        raise OutputError(f"{path}: refusing to overwrite the exercise file")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-        os.replace(temporary, path)
-    except BaseException:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
-        raise
+    """Write ``text`` to ``path`` atomically, never over the exercise file."""
+    write_atomic(path, text, protect=(protected,))
 
 
 def _model(file: Path):

@@ -10,12 +10,14 @@ answer in textbook notation, the verdict and what is wrong).
 from __future__ import annotations
 
 import csv
+import io
 import re
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterable
 
 from .checking import CheckReport, ItemResult, StudentResult
 from .errors import OutputError
+from .output_files import write_atomic
 from .feedback import describe, describe_all, prose
 
 __all__ = ["report_to_data", "write_gradebook", "write_feedback", "feedback_markdown",
@@ -52,19 +54,17 @@ def report_to_data(report: CheckReport, lang: str = "es") -> dict[str, Any]:
     }
 
 
-def write_gradebook(path: str | Path, report: CheckReport) -> None:
-    """One row per graded item, UTF-8 CSV with a header."""
-    path = Path(path)
-    try:
-        with open(path, "w", encoding="utf-8", newline="") as handle:
-            writer = csv.writer(handle)
-            writer.writerow(GRADEBOOK_COLUMNS)
-            for student in report.students:
-                for item in student.items:
-                    writer.writerow([student.id, student.name, item.exercise, item.item, item.verdict,
-                                     _number(item.score), _number(item.max_score)])
-    except OSError as error:
-        raise OutputError(f"{path}: cannot write the gradebook ({error.strerror})") from None
+def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[Path] = ()) -> None:
+    """One row per graded item, UTF-8 CSV with a header, written atomically (never over
+    one of ``protect``, the input files)."""
+    buffer = io.StringIO(newline="")
+    writer = csv.writer(buffer)
+    writer.writerow(GRADEBOOK_COLUMNS)
+    for student in report.students:
+        for item in student.items:
+            writer.writerow([student.id, student.name, item.exercise, item.item, item.verdict,
+                             _number(item.score), _number(item.max_score)])
+    write_atomic(path, buffer.getvalue(), protect=protect)
 
 
 def _fill(sentence: str, **values: Any) -> str:
@@ -107,7 +107,8 @@ def _file_name(student_id: str) -> str:
     return name or "student"
 
 
-def write_feedback(folder: str | Path, report: CheckReport, lang: str = "es") -> list[Path]:
+def write_feedback(folder: str | Path, report: CheckReport, lang: str = "es", *,
+                   protect: Iterable[Path] = ()) -> list[Path]:
     """Write ``<student_id>.md`` for every student; returns the paths written."""
     folder = Path(folder)
     try:
@@ -124,9 +125,5 @@ def write_feedback(folder: str | Path, report: CheckReport, lang: str = "es") ->
             candidate = f"{stem}-{n}"
         used.add(candidate)
         path = folder / f"{candidate}.md"
-        try:
-            path.write_text(feedback_markdown(student, lang), encoding="utf-8")
-        except OSError as error:
-            raise OutputError(f"{path}: cannot write ({error.strerror})") from None
-        written.append(path)
+        written.append(write_atomic(path, feedback_markdown(student, lang), protect=protect))
     return written

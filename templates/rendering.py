@@ -12,7 +12,6 @@ converter per format (inline text, equations) -> the Jinja templates ``templates
 
 from __future__ import annotations
 
-import os
 import tempfile
 import unicodedata
 from dataclasses import dataclass
@@ -24,6 +23,7 @@ from markupsafe import Markup
 
 from robodyn.solvers.errors import OutputError
 from robodyn.solvers.notation import latex, unicode_block
+from robodyn.solvers.output_files import write_atomic
 from robodyn.templates import figures
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
@@ -222,30 +222,6 @@ def _file_figure(solution, lang: str, folder: Path, stem: str, fmt: str,
 
 
 # -- documents --------------------------------------------------------------------------------
-def write_atomic(path: Path, data: str | bytes, *, protect: Iterable[Path] = ()) -> Path:
-    """Write ``data`` to ``path`` through a temporary file in the same folder and
-    ``os.replace``; refuse (OutputError) when ``path`` is one of ``protect``."""
-    path = Path(path)
-    target = path.resolve()
-    if any(target == Path(p).resolve() for p in protect):
-        raise OutputError(f"refusing to overwrite the input file {path}")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    payload = data.encode("utf-8") if isinstance(data, str) else data
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(payload)
-        # mkstemp makes the file private (0600); give it the permissions of a normal file.
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(temporary, 0o666 & ~umask)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-    return path
-
-
 def _document_text(solutions, fmt: str, lang: str, title: str | None, with_solutions: bool,
                    figure_for) -> str:
     words = catalog(lang).document

@@ -149,3 +149,16 @@ def test_the_source_document_is_right_except_for_m1_in_exercise_10():
     assert feedback["tau.1"] == "falta el término m₁ d̈₁"
     assert feedback["M.1.1"] == "falta el término m₁"
     assert feedback["M"] == "M_{1,1}: falta el término m₁"
+
+
+def test_gradebook_never_overwrites_an_answer_file(tmp_path):
+    answer = tmp_path / "ana.yaml"
+    answer.write_text("student: {id: A1, name: Ana}\nanswers:\n  u05-e09: {center_of_mass: '[0, 0, h/4]'}\n",
+                      encoding="utf-8")
+    before = answer.read_bytes()
+    app = typer.Typer()
+    register(app)
+    result = CliRunner().invoke(app, [str(answer), "--key", str(EXERCISES / "u05-e09.yaml"),
+                                      "--gradebook", str(answer)])
+    assert result.exit_code == 2 and "refusing to overwrite the input file" in result.stderr
+    assert answer.read_bytes() == before
