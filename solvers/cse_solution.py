@@ -46,7 +46,7 @@ def _free_names(robot: Robot) -> set[str]:
     names = {q.name for q in robot.q + robot.qd + robot.qdd}
     for link in robot.links:
         for part in (link.alpha, link.a, link.d, link.theta, link.mass, link.com, link.inertia):
-            names |= {symbol.name for symbol in part.free_symbols}
+            names |= {symbol.name for symbol in getattr(part, "free_symbols", ())}
     return names | {symbol.name for symbol in robot.gravity.free_symbols}
 
 
