@@ -22,6 +22,8 @@ BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
 PYTHON = BIN / ("python.exe" if os.name == "nt" else "python")
 UNIT = ROOT / "exercises" / "unidad05"
 OUT = ROOT / "out"
+TITLES = {"es": "Cinemática y dinámica de robots manipuladores: respuestas de ejercicios, Unidad 05",
+          "en": "Kinematics and dynamics of robot manipulators: answers to the Unit 05 exercises"}
 
 
 def run(*args: str | Path, check: bool = True) -> int:
@@ -51,12 +53,14 @@ def main_job() -> int:
     robodyn = BIN / "robodyn"
     OUT.mkdir(exist_ok=True)
     for lang in ("es", "en"):
-        run(robodyn, "render", UNIT, "--format", "html", "--lang", lang, "-o", OUT / f"unidad05-{lang}.html")
-        run(robodyn, "render", UNIT, "--format", "md", "--lang", lang, "-o", OUT / f"unidad05-{lang}" / "unidad05.md")
-        run(robodyn, "render", UNIT, "--format", "tex", "--lang", lang, "-o", OUT / f"unidad05-{lang}-tex" / "unidad05.tex")
+        title = ("--title", TITLES[lang])
+        run(robodyn, "render", UNIT, "--format", "html", "--lang", lang, *title, "-o", OUT / f"unidad05-{lang}.html")
+        run(robodyn, "render", UNIT, "--format", "md", "--lang", lang, *title, "-o", OUT / f"unidad05-{lang}" / "unidad05.md")
+        run(robodyn, "render", UNIT, "--format", "tex", "--lang", lang, *title, "-o", OUT / f"unidad05-{lang}-tex" / "unidad05.tex")
     if shutil.which("latexmk") or shutil.which("pdflatex"):
         for lang in ("es", "en"):
-            run(robodyn, "render", UNIT, "--format", "pdf", "--lang", lang, "-o", OUT / f"unidad05-{lang}.pdf")
+            run(robodyn, "render", UNIT, "--format", "pdf", "--lang", lang, "--title", TITLES[lang],
+                "-o", OUT / f"unidad05-{lang}.pdf")
     else:
         print("note: no TeX engine found, so no PDF was made. Install one with\n"
               "  sudo apt-get install texlive-latex-base texlive-latex-recommended "
