@@ -77,8 +77,8 @@ wrenches = st.tuples(st.tuples(*[st.floats(-5, 5, allow_nan=False)] * 3),
                      st.tuples(*[st.floats(-5, 5, allow_nan=False)] * 3))
 
 
-@settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(dh=dh_robots(max_joints=3), tool=tools, wrench=wrenches, seed=st.integers(0, 2**32 - 1))
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(dh=dh_robots(max_joints=6), tool=tools, wrench=wrenches, seed=st.integers(0, 2**32 - 1))
 def test_random_robots_match_pinocchio_tau_M_C_G(dh, tool, wrench, seed):
     # Every intermediate is a temporary, so the straight-line program is the whole model.
     model = fast_model(robot_from_dh(dh, tool, wrench))
