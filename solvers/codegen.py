@@ -297,13 +297,8 @@ def c_sources(model: CSEModel, header_name: str, prefix: str = "robodyn_",
         assignments, outputs = names.block(getattr(model, quantity))
         body += [signature, "{"]
         used = names.used(assignments, outputs)
-        for kind in inputs:
-            for i in range(1, n + 1):
-                if f"{kind}{i}" in used:
-                    body.append(f"    const double {kind}{i} = {kind}[{i - 1}];")
-        for i in range(1, len(names.parameters) + 1):
-            if f"p{i}" in used:
-                body.append(f"    const double p{i} = params[{i - 1}];")
+        body += [f"    const double {name} = {array}[{k}];"
+                 for name, array, k in _unpacked(inputs, n, len(names.parameters), used)]
         for temp, expr in assignments:
             body.append(f"    const double {temp} = {printer.doprint(expr)};")
         for i in range(outputs.rows):
@@ -313,6 +308,17 @@ def c_sources(model: CSEModel, header_name: str, prefix: str = "robodyn_",
         body += ["}", ""]
     header += ["", f"#endif /* {guard} */"]
     return "\n".join(body), "\n".join(header) + "\n"
+
+
+def _unpacked(inputs, n: int, n_parameters: int, used: set[str]):
+    """(name, array, 0-based index) of every input entry the code uses: q1 from q[0]..."""
+    for kind in inputs:
+        for i in range(1, n + 1):
+            if f"{kind}{i}" in used:
+                yield f"{kind}{i}", kind, i - 1
+    for i in range(1, n_parameters + 1):
+        if f"p{i}" in used:
+            yield f"p{i}", "params", i - 1
 
 
 # -- Octave / MATLAB ----------------------------------------------------------------------
@@ -336,13 +342,8 @@ def octave_files(model: CSEModel, prefix: str = "robodyn_",
                      + ("a column." if quantity in ("tau", "G") else f"{n} x {n}."))
         assignments, outputs = names.block(getattr(model, quantity))
         used = names.used(assignments, outputs)
-        for kind in inputs:
-            for i in range(1, n + 1):
-                if f"{kind}{i}" in used:
-                    lines.append(f"  {kind}{i} = {kind}({i});")
-        for i in range(1, len(names.parameters) + 1):
-            if f"p{i}" in used:
-                lines.append(f"  p{i} = params({i});")
+        lines += [f"  {name} = {array}({k + 1});"
+                  for name, array, k in _unpacked(inputs, n, len(names.parameters), used)]
         for temp, expr in assignments:
             lines.append(f"  {temp} = {printer.doprint(expr)};")
         lines.append(f"  {quantity} = zeros({n}, {outputs.cols});")
