@@ -490,5 +490,7 @@ def test_sympy_printed_expressions_read_back_the_same(expr):
     if expr.has(sp.zoo, sp.nan, sp.I) or len(str(expr)) > 1500 or any(
             f.func not in printable for f in expr.atoms(sp.Function)):
         return   # outside the answer language (sqrt(-5) is 5**(1/2)*I, cos(I) is cosh(1))
-    assert parse(str(expr)) == expr
-    assert parse(sp.latex(expr)) == expr
+    # the same value; the tree may differ in how sympy distributes a sign (-(x+y)/x vs (-x-y)/x)
+    for text in (str(expr), sp.latex(expr)):
+        back = parse(text)
+        assert back == expr or sp.simplify(back - expr) == 0, text
