@@ -47,6 +47,7 @@ from .feedback import Diagnosis
 from .model import BodyProblem, Exercise, RobotProblem
 from .notation import joint_indices, latex
 from .steps import Solution
+from .sympy_values import as_sympy
 from .units import DIMENSIONS, parse_unit, unit_factor
 
 __all__ = [
@@ -368,10 +369,10 @@ class Sampler:
         if cache and not override:
             found = self._cache.get(expr)
             if found is None:
-                found = self._cache[expr] = self._walk(sp.sympify(expr), self.points)
+                found = self._cache[expr] = self._walk(as_sympy(expr), self.points)
             return found
         points = {**self.points, **override} if override else self.points
-        return self._walk(sp.sympify(expr), points)
+        return self._walk(as_sympy(expr), points)
 
     def same(self, answer: sp.Basic, expected: sp.Basic,
              override: Mapping[sp.Symbol, np.ndarray] | None = None) -> bool:

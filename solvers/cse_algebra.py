@@ -18,6 +18,8 @@ from typing import Iterable, Sequence
 
 import sympy as sp
 
+from .sympy_values import as_sympy
+
 __all__ = ["Program", "CSEBlock", "Vec", "ZERO3", "add", "sub", "scale", "cross", "matvec",
            "matTvec", "cross_z", "count_operations", "floated"]
 
@@ -75,7 +77,7 @@ class Program:
 
     def name(self, expr: sp.Expr) -> sp.Expr:
         """A temporary standing for ``expr``, or ``expr`` itself when it is trivial."""
-        expr = sp.sympify(expr) if not isinstance(expr, sp.Basic) else expr
+        expr = as_sympy(expr)
         if _is_trivial(expr):
             return expr
         if _negative(expr):

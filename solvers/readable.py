@@ -22,6 +22,8 @@ from typing import Iterable, Sequence
 
 import sympy as sp
 
+from .sympy_values import as_sympy
+
 __all__ = ["readable", "readable_matrix", "simplify_trig", "combine_trig", "vanishes",
            "matrices_equal"]
 
@@ -199,7 +201,7 @@ def simplify_trig(expr: sp.Expr, grouping: Iterable[sp.Symbol] = ()) -> sp.Expr:
     >>> simplify_trig(L*sp.cos(t2)*sp.cos(t3) - L*sp.sin(t2)*sp.sin(t3))
     L*cos(theta2 + theta3)
     """
-    return _simplify_cached(sp.sympify(expr), frozenset(grouping))
+    return _simplify_cached(as_sympy(expr), frozenset(grouping))
 
 
 def _split(term: sp.Expr, motion: frozenset) -> tuple[sp.Expr, sp.Expr]:
@@ -219,7 +221,7 @@ def readable(expr: sp.Expr, q: Sequence[sp.Symbol] = (), qd: Sequence[sp.Symbol]
     expression itself). Terms are returned as one ``Add``; the printer orders them.
     """
     motion = frozenset(qd) | frozenset(qdd)
-    expr = sp.expand(sp.sympify(expr))
+    expr = sp.expand(as_sympy(expr))
     collected: dict[sp.Expr, list[sp.Expr]] = {}
     for term in sp.Add.make_args(expr):
         monomial, coefficient = _split(term, motion)
