@@ -25,17 +25,9 @@ file name>.pdf` in the current folder. Answer files (top-level `student`) are sk
 
 def collect_exercise_files(paths: list[Path]) -> list[Path]:
     """The exercise files named or contained (``*.yaml``, not recursive) in ``paths``."""
-    from robodyn.solvers.loader import is_exercise_file
+    from robodyn.solvers.loader import exercise_files
 
-    files: list[Path] = []
-    for path in paths:
-        if path.is_dir():
-            files.extend(p for p in sorted(path.glob("*.yaml")) + sorted(path.glob("*.yml"))
-                         if is_exercise_file(p))
-        elif path.exists():
-            files.append(path)
-        else:
-            raise OutputError(f"{path}: no such file or folder")
+    files = exercise_files(paths, hint="give exercise files or folders of them")
     if not files:
         raise OutputError("no exercise files found in " + ", ".join(map(str, paths)))
     return files

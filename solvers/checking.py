@@ -240,19 +240,8 @@ def _inertia_variants(problem: BodyProblem, results: dict) -> dict[str, tuple]:
 
 def key_files(paths: Iterable[str | Path]) -> list[Path]:
     """Exercise files named or found in folders (recursively); answer files are skipped."""
-    from .loader import is_exercise_file
-    found: list[Path] = []
-    for raw in paths:
-        path = Path(raw)
-        if path.is_dir():
-            found += [candidate for candidate in sorted(path.rglob("*.yaml")) + sorted(path.rglob("*.yml"))
-                      if candidate.is_file() and is_exercise_file(candidate)]
-        elif path.exists():
-            found.append(path)
-        else:
-            raise ExerciseError(None, "no such file or folder", file=str(path),
-                                hint="--key takes exercise files or folders of them")
-    return found
+    from .loader import exercise_files
+    return exercise_files(paths, recursive=True, hint="--key takes exercise files or folders of them")
 
 
 def load_keys(paths: Iterable[str | Path]) -> dict[str, AnswerKey]:

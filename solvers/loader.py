@@ -22,7 +22,7 @@ from .field_reader import FieldReader
 from .units import DIMENSIONS, parse_quantity, parse_unit
 from .yaml_source import read_yaml
 
-__all__ = ["load_exercise", "is_exercise_file"]
+__all__ = ["load_exercise", "is_exercise_file", "exercise_files"]
 
 _TOP_KEYS = ("id", "number", "title", "statement", "kind", "points")
 _KIND_KEYS = {
@@ -52,6 +52,23 @@ def load_exercise(path: str | Path) -> m.Exercise:
     _build(FieldReader(data, lines, name, roles.provisional), roles, Path(path))
     symbols = roles.final_symbols()
     return _build(FieldReader(data, lines, name, lambda n: symbols[n]), roles, Path(path), symbols)
+
+
+def exercise_files(paths, *, recursive: bool = False, hint: str | None = None) -> list[Path]:
+    """The exercise files named in ``paths`` or found in its folders (``*.yaml``/``*.yml``,
+    sorted; answer files are skipped). A path that does not exist is an ExerciseError."""
+    found: list[Path] = []
+    for raw in paths:
+        path = Path(raw)
+        if path.is_dir():
+            pattern = "**/*" if recursive else "*"
+            candidates = sorted(path.glob(pattern + ".yaml")) + sorted(path.glob(pattern + ".yml"))
+            found += [c for c in candidates if c.is_file() and is_exercise_file(c)]
+        elif path.exists():
+            found.append(path)
+        else:
+            raise ExerciseError(None, "no such file or folder", file=str(path), hint=hint)
+    return found
 
 
 def is_exercise_file(path: str | Path) -> bool:
