@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-__all__ = ["CrossProduct", "OrderedMatAdd", "times", "plus", "cross"]
+__all__ = ["CrossProduct", "OrderedMatAdd", "Degrees", "times", "plus", "cross"]
 
 
 class CrossProduct(sp.MatrixExpr):
@@ -69,3 +69,14 @@ def plus(*terms: sp.Basic) -> sp.Basic:
 def cross(a: sp.Basic, b: sp.Basic) -> "CrossProduct":
     """An unevaluated cross product ``a × b``."""
     return CrossProduct(a, b)
+
+
+class Degrees(sp.Basic):
+    """An angle shown in degrees (``-90°``), as the DH tables of the source write them."""
+
+    def __new__(cls, value: sp.Basic):
+        return sp.Basic.__new__(cls, value)
+
+    @property
+    def value(self) -> sp.Basic:
+        return self.args[0]

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from robodyn.solvers.display import times
+from robodyn.solvers.display import Degrees, times
 from robodyn.solvers.model import Robot
 from robodyn.solvers.readable import simplify_trig
 from robodyn.solvers.steps import Step, section
@@ -134,6 +134,13 @@ def _homogeneous(v: sp.MatrixBase) -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix([*v, 1])
 
 
+def _in_degrees(angle: sp.Expr) -> sp.Basic:
+    """A constant angle as the table wrote it (-90°); a joint variable stays as it is."""
+    if angle.free_symbols or angle == 0:
+        return angle
+    return Degrees(sp.nsimplify(angle * 180 / sp.pi))
+
+
 def kinematics_steps(robot: Robot, kin: Kinematics, jacobians: bool = True,
                      detailed: bool = True) -> list[Step]:
     """The kinematics as the source shows it: DH table, T_i^{i-1}, products, p_{C_i}^0, J.
@@ -142,9 +149,10 @@ def kinematics_steps(robot: Robot, kin: Kinematics, jacobians: bool = True,
     """
     convention = robot.convention
     steps = [section("robot.kinematics")]
-    table = [(l.alpha, l.a, l.d, l.theta) for l in robot.links]
+    shown = _in_degrees if robot.angles == "degrees" else (lambda angle: angle)
+    table = [(shown(l.alpha), l.a, l.d, shown(l.theta)) for l in robot.links]
     if robot.tool is not None:
-        table.append((robot.tool.alpha, robot.tool.a, robot.tool.d, robot.tool.theta))
+        table.append((shown(robot.tool.alpha), robot.tool.a, robot.tool.d, shown(robot.tool.theta)))
     steps.append(Step(f"kin.dh_table.{convention}",
                       data={"rows": tuple((name, *row) for name, row in zip(kin.names, table))}))
     parents = ("0",) + kin.names[:-1]

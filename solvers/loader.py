@@ -366,7 +366,7 @@ def _robot(r: FieldReader, roles: _SymbolRoles, needs_dynamics: bool) -> m.Robot
             force = r.vector(wp + ("f",))
         if r.has(wp + ("n",)):
             moment = r.vector(wp + ("n",))
-    return m.Robot(convention=convention, links=links, gravity=gravity, tool=tool,
+    return m.Robot(convention=convention, links=links, gravity=gravity, tool=tool, angles=angles,
                    tool_force=force, tool_moment=moment)
 
 

@@ -149,6 +149,7 @@ class Robot:
     tool: Tool | None = None
     tool_force: sp.ImmutableMatrix = sp.ImmutableMatrix([0, 0, 0])   # f_{N+1}, tool frame
     tool_moment: sp.ImmutableMatrix = sp.ImmutableMatrix([0, 0, 0])  # n_{N+1}, tool frame
+    angles: Literal["degrees", "radians"] = "radians"   # how the file wrote them (for display)
 
     @property
     def q(self) -> tuple[sp.Symbol, ...]:

@@ -27,7 +27,7 @@ from sympy.printing.pretty.pretty import PrettyPrinter as _SympyPrettyPrinter
 from sympy.printing.pretty.pretty_symbology import pretty_symbol
 from sympy.printing.pretty.stringpict import prettyForm
 
-from robodyn.solvers.display import CrossProduct
+from robodyn.solvers.display import CrossProduct, Degrees
 
 __all__ = [
     "LatexPrinter", "UnicodePrinter", "latex", "unicode", "symbol_parts", "symbol_latex",
@@ -244,6 +244,9 @@ class LatexPrinter(_SympyLatexPrinter):
             else:
                 tex = term_tex
         return tex
+
+    def _print_Degrees(self, expr):
+        return self._print(expr.value) + r"^{\circ}"
 
     def _print_Transpose(self, expr):
         arg = expr.arg

@@ -132,7 +132,8 @@ _SYMBOLS = {"times": "×", "cdot": "·", "ldots": "…", "dots": "…", "cdots":
             "pm": "±", "leq": "≤", "geq": "≥", "neq": "≠", "approx": "≈", "to": "→",
             "in": "∈", "{": "{", "}": "}", ",": " ", ";": " ", " ": " ", "!": "",
             "left": "", "right": "", "limits": "", "cos": "cos", "sin": "sin", "%": "%",
-            "&": "&", "#": "#", "_": "_", "lbrace": "{", "rbrace": "}", "backslash": "\\"}
+            "&": "&", "#": "#", "_": "_", "lbrace": "{", "rbrace": "}", "backslash": "\\",
+            "circ": "°"}
 _SUPER = dict(zip("0123456789+-=()nTiCe", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿᵀⁱᶜᵉ"))
 _SUB = dict(zip("0123456789+-=()aeoxhklmnpstij", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₒₓₕₖₗₘₙₚₛₜᵢⱼ"))
 
@@ -212,4 +213,5 @@ class _Reader:
 
 def latex_to_unicode(tex: str) -> str:
     r"""Terminal form of a LaTeX formula: ``\dot{\omega}_{2}^{2}`` -> ``ω̇₂²``."""
+    tex = tex.replace("^{\\circ}", "\\circ")   # degrees: a plain ° rather than a superscript
     return re.sub(r" {2,}", " ", _Reader(tex).convert()).strip()

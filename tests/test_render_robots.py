@@ -20,9 +20,11 @@ def test_dh_table_is_a_table_in_markdown_and_on_the_terminal(prr):
     md = render_solution(prr, "md", "es")
     assert r"\begin{array}{c|cccc} i & \alpha_{i-1} & a_{i-1} & d_i & \theta_i \\ \hline" in md
     assert r"1 & 0 & L_{1} & d_{1} & 0" in md
+    assert r"2 & -90^{\circ} & 0 & L_{2} & \theta_{2}" in md   # degrees, as the file and the seed write them
     text = render_solution(prr, "text", "es")
     rows = [line.split() for line in text.splitlines() if line.startswith(("1 ", "2 ", "3 ", "e "))]
     assert ["1", "0", "L₁", "d₁", "0"] in rows and ["e", "0", "0", "Lₑ", "0"] in rows
+    assert ["2", "-90°", "0", "L₂", "θ₂"] in rows
 
 
 def test_solution_reads_like_the_source_in_both_languages(prr):
