@@ -14,6 +14,7 @@ from oracles.pinocchio_dh import DHLink, DHRobot, coriolis_times_qd, gravity_vec
 from oracles.random_robots import dh_robots, random_states
 from robodyn.solvers.model import Link, Robot
 from robodyn.solvers.robot_solver import solve_robot
+from robodyn.solvers.sympy_values import as_sympy
 from test_newton_euler import planar_2r, scara_rrp_standard
 from test_seed_robots import e10_robot, e11_robot, exercise
 
@@ -37,7 +38,7 @@ def _parameters(robot: Robot) -> list[sp.Symbol]:
 def _numeric_model(robot: Robot, values: dict) -> DHRobot:
     """The same robot as plain floats for Pinocchio (constant part of theta / d as offset)."""
     def num(x):
-        return float(sp.sympify(x).xreplace(values))
+        return float(as_sympy(x).xreplace(values))
     links = []
     for link in robot.links:
         theta = link.theta - link.q if link.joint == "revolute" else link.theta
