@@ -445,24 +445,25 @@ PIECES = ["x", "y", "m1", "theta2", "2", "0.5", "1e3", "(", ")", "[", "]", ",", 
 @settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.text(alphabet=st.characters(min_codepoint=0, max_codepoint=0x3FF), max_size=40))
 def test_random_text_parses_or_raises_expression_error(text):
-    try:
-        result = parse_expression(text, S)
-    except ExpressionError as error:
-        assert error.position is None or 0 <= error.position <= len(text)
-    else:
-        assert isinstance(result, sp.Basic)
+    _parses_or_raises(text)
 
 
 @settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.sampled_from(PIECES), max_size=30).map("".join))
 def test_random_token_soup_parses_or_raises_expression_error(text):
+    result = _parses_or_raises(text)
+    assert result is None or not result.atoms(sp.Float)
+
+
+def _parses_or_raises(text):
+    """A sympy object, or None after an ExpressionError that points inside the text."""
     try:
         result = parse_expression(text, S)
     except ExpressionError as error:
         assert error.position is None or 0 <= error.position <= len(text)
-    else:
-        assert isinstance(result, sp.Basic)
-        assert not result.atoms(sp.Float)
+        return None
+    assert isinstance(result, sp.Basic)
+    return result
 
 
 _ATOMS = st.sampled_from([x, y, m1, theta2, sp.Integer(2), sp.Integer(3), sp.Rational(3, 4),
