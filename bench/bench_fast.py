@@ -24,12 +24,12 @@ RTB_MODELS = {"puma560": "Puma560", "stanford": "Stanford", "panda": "Panda"}
 
 
 def _exercise(name: str):
-    from robodyn.solvers.loader import load_exercise
+    from robodyn.solvers.exercise.loader import load_exercise
     return load_exercise(ROOT / "exercises" / "robots" / f"{name}.yaml")
 
 
 def robodyn_run(name: str) -> dict:
-    from robodyn.solvers.fast_dynamics import fast_model, fast_tau
+    from robodyn.solvers.robots.cse.model import fast_model, fast_tau
     problem = _exercise(name).problem
     start = time.perf_counter()
     tau = fast_tau(problem.robot, problem.values)
@@ -67,7 +67,7 @@ def kane_run(name: str) -> dict:
     import sympy as sp
     from sympy.physics.mechanics import (KanesMethod, Point, ReferenceFrame, RigidBody,
                                          dynamicsymbols, inertia)
-    from robodyn.solvers.fast_dynamics import exact_values
+    from robodyn.solvers.robots.cse.model import exact_values
     problem = _exercise(name).problem
     robot = problem.robot
     by_name = {k.name: v for k, v in exact_values(problem.values).items()}

@@ -22,8 +22,8 @@ from pathlib import Path
 
 import sympy as sp
 
-from robodyn.solvers.model import Exercise, Link, Robot, RobotProblem, Text
-from robodyn.solvers.robot_solver import solve_robot
+from robodyn.solvers.exercise.model import Exercise, Link, Robot, RobotProblem, Text
+from robodyn.solvers.robots.solver import solve_robot
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))

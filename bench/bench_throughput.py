@@ -67,9 +67,9 @@ def main() -> None:
     import pinocchio as pin
     from test_codegen import PUMA   # the Robotics Toolbox table typed for the tests
     from oracles.pinocchio_dh import build_model, inverse_dynamics
-    from robodyn.solvers import codegen
-    from robodyn.solvers.fast_dynamics import fast_model
-    from robodyn.solvers.loader import load_exercise
+    from robodyn.solvers.export import codegen
+    from robodyn.solvers.robots.cse.model import fast_model
+    from robodyn.solvers.exercise.loader import load_exercise
 
     problem = load_exercise(ROOT / "exercises" / "robots" / "puma560.yaml").problem
     model = fast_model(problem.robot, problem.values)

@@ -18,7 +18,7 @@ import typer
 
 from robodyn.solvers.errors import ExerciseError
 
-from .common import exit_on_error
+from .common import Language, exit_on_error
 
 __all__ = ["register"]
 
@@ -26,11 +26,6 @@ __all__ = ["register"]
 class CheckFormat(str, Enum):
     table = "table"
     json = "json"
-
-
-class CheckLanguage(str, Enum):
-    es = "es"
-    en = "en"
 
 
 _VERDICT_STYLE = {"correct": "green", "partial": "yellow", "incorrect": "red", "invalid": "magenta"}
@@ -48,12 +43,12 @@ def register(app: typer.Typer) -> None:
         feedback: Annotated[Optional[Path], typer.Option("--feedback", help="Folder for one Markdown feedback document per student (<student_id>.md).")] = None,
         format: Annotated[CheckFormat, typer.Option("--format", "-f", help="table: a table on the terminal; json: the JSON contract.")] = CheckFormat.table,
         jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", min=1, help="Processes checking files at once (default: the number of CPUs).")] = None,
-        lang: Annotated[CheckLanguage, typer.Option("--lang", "-l", help="Language of the feedback.")] = CheckLanguage.es,
+        lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the feedback.")] = Language.es,
     ) -> None:
         """Check students' answers: a verdict per item, feedback naming the mistake, a gradebook."""
-        from robodyn.solvers.answers import answer_files
-        from robodyn.solvers.checking import Settings, check_batch, key_files, load_keys
-        from robodyn.solvers.gradebook import report_to_data, write_feedback, write_gradebook
+        from robodyn.solvers.checking.answers import answer_files
+        from robodyn.solvers.checking.check import Settings, check_batch, key_files, load_keys
+        from robodyn.solvers.checking.report import report_to_data, write_feedback, write_gradebook
 
         if not key:
             raise ExerciseError(None, "no answer key: give --key with exercise files or folders",
@@ -114,8 +109,8 @@ def _print_table(report, lang: str) -> None:
     from rich.markup import escape
     from rich.table import Table
 
-    from robodyn.solvers.feedback import describe_all, prose
-    from robodyn.solvers.gradebook import score_text
+    from robodyn.solvers.checking.diagnosis import describe_all, prose
+    from robodyn.solvers.checking.report import score_text
 
     words = prose(lang)
     heading, verdicts = words["table"], words["verdicts"]

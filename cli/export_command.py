@@ -1,4 +1,4 @@
-"""``robodyn export FILE --lang python|c|octave``: a robot exercise -> code for τ, M, C, G."""
+"""``robodyn export FILE --target python|c|octave``: a robot exercise -> code for τ, M, C, G."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from robodyn.cli.common import exit_on_error
 from robodyn.solvers.output_files import write_atomic
 from robodyn.solvers.errors import OutputError
 
-__all__ = ["register", "Lang"]
+__all__ = ["register", "Target"]
 
 _HELP = """Write the dynamic model of a robot exercise as code: tau(q, qd, qdd), M(q),
 C(q, qd) (the Christoffel matrix) and G(q), with tau = M qdd + C qd + G.
@@ -31,7 +31,9 @@ Without -o, python and c print one self-contained file to stdout; octave needs -
 Files are written atomically and never over the exercise file."""
 
 
-class Lang(str, Enum):
+class Target(str, Enum):
+    """The programming language of the exported code (``--target``; ``--lang`` is its alias)."""
+
     python = "python"
     c = "c"
     octave = "octave"
@@ -43,9 +45,9 @@ def _write(path: Path, text: str, protected: Path) -> None:
 
 
 def _model(file: Path):
-    from robodyn.solvers.fast_dynamics import fast_model
-    from robodyn.solvers.loader import load_exercise
-    from robodyn.solvers.model import RobotProblem
+    from robodyn.solvers.robots.cse.model import fast_model
+    from robodyn.solvers.exercise.loader import load_exercise
+    from robodyn.solvers.exercise.model import RobotProblem
 
     exercise = load_exercise(file)
     if not isinstance(exercise.problem, RobotProblem):
@@ -60,25 +62,25 @@ def register(app: typer.Typer) -> None:
     @exit_on_error
     def export(
         file: Annotated[Path, typer.Argument(help="A robot exercise YAML file.")],
-        lang: Annotated[Lang, typer.Option("--lang", help="python, c or octave.")] = Lang.python,
+        target: Annotated[Target, typer.Option("--target", "--lang", help="python, c or octave (--lang is an alias).")] = Target.python,
         output: Annotated[Optional[Path], typer.Option("--output", "-o", help="File to write (python, c) or folder (octave); stdout if absent (python, c).")] = None,
         prefix: Annotated[str, typer.Option("--prefix", help="Replaces 'robodyn_' in C and Octave function names.")] = "robodyn_",
     ) -> None:
-        from robodyn.solvers import codegen
+        from robodyn.solvers.export import codegen
 
-        if lang is not Lang.python and not (prefix.isidentifier() and prefix.isascii()):
+        if target is not Target.python and not (prefix.isidentifier() and prefix.isascii()):
             raise OutputError(f"--prefix '{prefix}' is not a valid C/Octave identifier start")
-        if lang is Lang.octave and output is None:
-            raise OutputError("--lang octave writes one file per function: give a folder with -o")
+        if target is Target.octave and output is None:
+            raise OutputError("--target octave writes one file per function: give a folder with -o")
         model = _model(file)
         source = file.name
-        if lang is Lang.python:
+        if target is Target.python:
             text = codegen.python_module(model, source)
             if output is None:
                 typer.echo(text, nl=False)
             else:
                 _write(output, text, file)
-        elif lang is Lang.c:
+        elif target is Target.c:
             if output is None:
                 typer.echo(codegen.c_single_file(model, prefix, source), nl=False)
                 return

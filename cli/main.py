@@ -14,11 +14,11 @@ from typing import Annotated, List
 import typer
 
 from robodyn.solvers.errors import RobodynError
-from robodyn.solvers.loader import load_exercise
+from robodyn.solvers.exercise.loader import load_exercise
 from robodyn.solvers.serialize import solution_to_data
 from robodyn.solvers.solve import solve as solve_exercise
 
-from .common import USAGE_ERROR, exit_on_error
+from .common import USAGE_ERROR, Language, exit_on_error
 
 app = typer.Typer(
     name="robodyn",
@@ -41,11 +41,6 @@ class Form(str, Enum):
     auto = "auto"
     readable = "readable"
     cse = "cse"
-
-
-class Language(str, Enum):
-    es = "es"
-    en = "en"
 
 
 @app.command()

@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from robodyn.cli.common import exit_on_error
+from robodyn.cli.common import Language, exit_on_error
 from robodyn.solvers.errors import OutputError
 
 __all__ = ["register", "collect_exercise_files"]
@@ -25,7 +25,7 @@ file name>.pdf` in the current folder. Answer files (top-level `student`) are sk
 
 def collect_exercise_files(paths: list[Path]) -> list[Path]:
     """The exercise files named or contained (``*.yaml``, not recursive) in ``paths``."""
-    from robodyn.solvers.loader import exercise_files
+    from robodyn.solvers.exercise.loader import exercise_files
 
     files = exercise_files(paths, hint="give exercise files or folders of them")
     if not files:
@@ -34,7 +34,7 @@ def collect_exercise_files(paths: list[Path]) -> list[Path]:
 
 
 def _solve_all(files: list[Path], form: str = "auto"):
-    from robodyn.solvers.loader import load_exercise
+    from robodyn.solvers.exercise.loader import load_exercise
     from robodyn.solvers.solve import solve
 
     exercises = [load_exercise(f) for f in files]
@@ -62,7 +62,7 @@ def register(app: typer.Typer) -> None:
         paths: Annotated[list[Path], typer.Argument(help="Exercise files and/or folders.")],
         fmt: Annotated[str, typer.Option("--format", "-f",
                                          help="md | tex | pdf | html (text: terminal).")] = "md",
-        lang: Annotated[str, typer.Option("--lang", help="es | en")] = "es",
+        lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the prose.")] = Language.es,
         out: Annotated[Optional[Path], typer.Option("-o", "--output",
                                                     help="Output file.")] = None,
         no_solutions: Annotated[bool, typer.Option(
@@ -75,9 +75,7 @@ def register(app: typer.Typer) -> None:
 
         if fmt not in FORMATS:
             raise OutputError(f"unknown format {fmt!r}: choose one of {', '.join(FORMATS)}")
-        if lang not in ("es", "en"):
-            raise OutputError(f"unknown language {lang!r}: choose es or en")
-        from robodyn.solvers.robot_solver import FORMS
+        from robodyn.solvers.robots.solver import FORMS
         if form not in FORMS:
             raise OutputError(f"unknown form {form!r}: choose one of {', '.join(FORMS)}")
         files = collect_exercise_files(paths)
@@ -86,7 +84,7 @@ def register(app: typer.Typer) -> None:
         if out is not None and out.resolve() in {f.resolve() for f in files}:
             raise OutputError(f"refusing to overwrite the input file {out}")
         solutions = _solve_all(files, form)
-        result = render_document(solutions, fmt, lang, title=title,
+        result = render_document(solutions, fmt, lang.value, title=title,
                                  with_solutions=not no_solutions, out=out, protect=files)
         if out is None:
             typer.echo(result, nl=False)

@@ -1,16 +1,19 @@
 """One exception tree for everything a user can get wrong.
 
-The CLI turns a :class:`RobodynError` into one message on stderr and exit code 2;
-nothing below it ever reaches the user as a traceback.
+The CLI turns a :class:`RobodynError` into one message on stderr and its ``exit_code``
+(2: a bad input file or unusable arguments; 3: a command's time limit); nothing below it
+ever reaches the user as a traceback.
 """
 
 from __future__ import annotations
 
-__all__ = ["RobodynError", "ExerciseError", "ExpressionError", "OutputError"]
+__all__ = ["RobodynError", "ExerciseError", "ExpressionError", "OutputError", "TimeLimitError"]
 
 
 class RobodynError(Exception):
     """Root of robodyn's domain errors."""
+
+    exit_code = 2
 
 
 class ExerciseError(RobodynError):
@@ -64,3 +67,19 @@ class ExpressionError(RobodynError):
 
 class OutputError(RobodynError):
     """An output cannot be produced (missing TeX engine, refusing to overwrite an input...)."""
+
+
+class TimeLimitError(RobodynError):
+    """A command ran past its ``--timeout``; the message names the stage that was running.
+
+    >>> str(TimeLimitError(30, "solving u05-e11 (Euler-Lagrange)"))
+    'time limit of 30 s reached while solving u05-e11 (Euler-Lagrange) (hint: give --timeout a larger number of seconds, or 0 for none)'
+    """
+
+    exit_code = 3
+
+    def __init__(self, seconds: float, stage: str):
+        self.seconds = seconds
+        self.stage = stage
+        super().__init__(f"time limit of {seconds:g} s reached while {stage} "
+                         "(hint: give --timeout a larger number of seconds, or 0 for none)")

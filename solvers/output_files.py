@@ -13,7 +13,7 @@ import tempfile
 from pathlib import Path
 from typing import Iterable
 
-from .errors import OutputError
+from robodyn.solvers.errors import OutputError
 
 __all__ = ["write_atomic"]
 

@@ -1,4 +1,4 @@
-"""Solution -> plain JSON-ready data, as the JSON contract of DESIGN.md fixes it.
+"""Solution -> plain JSON-ready data, as the JSON contract fixes it (docs/json-output.md).
 
 Expressions become strings in sympy syntax (``sympy.sympify``-able with the exercise's
 names), matrices nested lists (a column vector a flat list), frames dicts, booleans stay
@@ -11,8 +11,8 @@ from typing import Any
 
 import sympy as sp
 
-from .model import RobotProblem, Text
-from .steps import Solution
+from robodyn.solvers.exercise.model import RobotProblem, Text
+from robodyn.solvers.steps import Solution
 
 __all__ = ["solution_to_data", "expression_text"]
 

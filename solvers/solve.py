@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from .model import BodyProblem, ConceptProblem, Exercise, RobotProblem
-from .steps import Solution, Step
+from robodyn.solvers.exercise.model import BodyProblem, ConceptProblem, Exercise, RobotProblem
+from robodyn.solvers.steps import Solution, Step
 
 __all__ = ["solve", "solve_concept"]
 
@@ -17,13 +17,13 @@ def solve_concept(exercise: Exercise) -> Solution:
 
 def solve(exercise: Exercise, *, form: str = "auto") -> Solution:
     """Solve any exercise; the solver is chosen by the problem's type. ``form`` (robots):
-    ``auto``, ``readable`` or ``cse`` (see :func:`robodyn.solvers.robot_solver.solve_robot`)."""
+    ``auto``, ``readable`` or ``cse`` (see :func:`robodyn.solvers.robots.solver.solve_robot`)."""
     if isinstance(exercise.problem, ConceptProblem):
         return solve_concept(exercise)
     if isinstance(exercise.problem, BodyProblem):
-        from .body_solver import solve_body
+        from robodyn.solvers.bodies.solver import solve_body
         return solve_body(exercise)
     if isinstance(exercise.problem, RobotProblem):
-        from .robot_solver import solve_robot
+        from robodyn.solvers.robots.solver import solve_robot
         return solve_robot(exercise, form)
     raise TypeError(f"no solver for {type(exercise.problem).__name__}")

@@ -18,8 +18,8 @@ import jinja2
 import sympy as sp
 import yaml
 
-from robodyn.solvers.model import Text
-from robodyn.solvers.notation import LatexPrinter, joint_indices, latex, symbol_parts
+from robodyn.solvers.exercise.model import Text
+from robodyn.templates.notation import LatexPrinter, joint_indices, latex, symbol_parts
 from robodyn.templates.inline import sanitize_math
 from robodyn.templates.layout import TEXT_WIDTH, EntryNamer, break_form, latex_width
 

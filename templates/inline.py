@@ -14,7 +14,7 @@ from __future__ import annotations
 import html
 import re
 
-from robodyn.solvers.notation import GREEK
+from robodyn.templates.notation import GREEK
 
 __all__ = ["split_math", "sanitize_math", "tex_text", "md_text", "html_text", "plain_text",
            "latex_to_unicode"]

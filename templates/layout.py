@@ -18,8 +18,8 @@ from itertools import product as cartesian
 
 import sympy as sp
 
-from robodyn.solvers.display import CrossProduct
-from robodyn.solvers.notation import LatexPrinter, split_matmul
+from robodyn.solvers.unevaluated import CrossProduct
+from robodyn.templates.notation import LatexPrinter, split_matmul
 
 __all__ = ["TEXT_WIDTH", "latex_width", "Broken", "EntryNamer", "break_form"]
 

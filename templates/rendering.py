@@ -22,7 +22,7 @@ import jinja2
 from markupsafe import Markup
 
 from robodyn.solvers.errors import OutputError
-from robodyn.solvers.notation import latex, unicode_block
+from robodyn.templates.notation import latex, unicode_block
 from robodyn.solvers.output_files import write_atomic
 from robodyn.templates import figures
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks

@@ -1,5 +1,5 @@
 # Prose of `robodyn check`: what is wrong with an answer. <<name>> is filled by
-# robodyn.solvers.feedback.describe (terms already in textbook notation).
+# robodyn.solvers.checking.diagnosis.describe (terms already in textbook notation).
 feedback:
   entry: "<<name>>: <<text>>"
   unknown_exercise: "there is no key for exercise <<exercise>> (check --key and the exercise id)"

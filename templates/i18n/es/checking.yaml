@@ -1,5 +1,5 @@
 # Prose of `robodyn check`: what is wrong with an answer. <<name>> is filled by
-# robodyn.solvers.feedback.describe (terms already in textbook notation).
+# robodyn.solvers.checking.diagnosis.describe (terms already in textbook notation).
 feedback:
   entry: "<<name>>: <<text>>"
   unknown_exercise: "no hay clave para el ejercicio <<exercise>> (revisa --key y el id del ejercicio)"

@@ -1,0 +1,460 @@
+"""What is wrong with an answer, as data, and the sentence that says it.
+
+In: a parsed answer and its key value (sympy), a sampler that evaluates both at random
+points (see :class:`robodyn.solvers.checking.check.Sampler`) and the answer key. Out: a list of
+:class:`Diagnosis` records (``Diagnosis("missing_term", terms=(m1*d1_ddot,))``) and, at
+output time, their sentences in Spanish or English from
+``templates/i18n/<lang>/checking.yaml``, with terms in textbook notation.
+
+Mistakes recognised, most specific first: the whole sign, a constant factor (2, 1/2...),
+sine and cosine swapped, one symbol written for another (l_3 for L_3), a known wrong tensor
+(at the centre of mass, in another frame, R^T I R, no or negative Steiner term); otherwise
+the difference is expanded into terms grouped by their motion factors (c_2 θ̈_2, d̈_1...) and
+each term is named: missing, extra, wrong sign, wrong factor or wrong coefficient.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field, replace
+from fractions import Fraction
+from functools import lru_cache
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import sympy as sp
+from sympy.printing.precedence import PRECEDENCE, precedence
+from sympy.printing.pretty.pretty_symbology import pretty_symbol
+from sympy.printing.str import StrPrinter
+
+from robodyn.solvers.errors import ExpressionError
+from robodyn.templates.notation import _factor_rank, _trig_subscript, joint_indices, latex, symbol_parts
+
+__all__ = ["Diagnosis", "diagnose", "trig_normal", "diagnose_matrix", "diagnose_numbers", "entries_only",
+           "parse_diagnosis", "shape_diagnosis", "describe", "describe_all", "entry_name",
+           "line_text", "prose"]
+
+# More wrong terms than this are summarised ("and 5 more terms") rather than listed.
+_MAX_TERMS = 4
+
+
+@dataclass(frozen=True)
+class Diagnosis:
+    """One finding. ``kind`` selects the sentence; ``terms`` are sympy terms to show;
+    ``entry`` is the 1-based entry of a vector or matrix (``data["result"]`` names it)."""
+
+    kind: str
+    terms: tuple = ()
+    entry: tuple[int, ...] | None = None
+    data: Mapping[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "terms", tuple(self.terms))
+        object.__setattr__(self, "data", dict(self.data))
+
+
+# --------------------------------------------------------------------------- reading and shape
+
+def parse_diagnosis(error: ExpressionError) -> Diagnosis:
+    """Why an answer could not be read, pointing at the character."""
+    position = error.position
+    excerpt = ""
+    if position is not None and error.text:
+        start = max(0, position - 10)
+        excerpt = error.text[start: position + 10]
+    return Diagnosis("parse_error", data={
+        "message": error.message, "position": (position + 1) if position is not None else "?",
+        "excerpt": excerpt})
+
+
+def _shape_text(value: Any) -> str:
+    if isinstance(value, sp.MatrixBase):
+        return f"{value.rows}×{value.cols}"
+    return "1×1"
+
+
+def shape_diagnosis(answer: Any, expected: Any) -> Diagnosis:
+    return Diagnosis("shape", data={"expected": _shape_text(expected), "got": _shape_text(answer)})
+
+
+# --------------------------------------------------------------------------- scalar diagnoses
+
+def _kinds(key) -> dict[sp.Symbol, str]:
+    kinds = {}
+    qdd = {sp.Symbol(f"{q.name}_ddot", **q.assumptions0) for q in key.q}
+    for symbol in key.symbols.values():
+        if symbol in qdd:
+            kinds[symbol] = "qdd"
+        elif symbol in key.qd:
+            kinds[symbol] = "qd"
+        elif symbol in key.q:
+            kinds[symbol] = "q"
+        else:
+            kinds[symbol] = "positive" if symbol.is_positive else "real"
+    return kinds
+
+
+def _motion(key) -> set[sp.Symbol]:
+    return {s for s, kind in _kinds(key).items() if kind in ("q", "qd", "qdd")}
+
+
+def diagnose(answer: sp.Expr, expected: sp.Expr, sampler, key) -> list[Diagnosis]:
+    """Name the mistake of a wrong scalar answer (most specific diagnosis first)."""
+    if answer == 0 or expected == 0:  # nothing to compare a sign, factor or symbol with
+        return term_diagnoses(answer, expected, _motion(key))
+    a, a_mag = sampler.evaluate(answer)
+    k, k_mag = sampler.evaluate(expected, cache=True)
+    if sampler.close(a, a_mag, -k, k_mag):
+        return [Diagnosis("sign")]
+    factor = _constant_factor(a, k, k_mag)
+    if factor is not None:
+        return [Diagnosis("factor", data={"factor": factor})]
+    for argument in _trig_arguments(expected):
+        swap = {sp.sin(argument): sp.cos(argument), sp.cos(argument): sp.sin(argument)}
+        if sampler.same(answer, expected.xreplace(swap)):
+            return [Diagnosis("sin_cos_swapped", data={"argument": argument})]
+    swapped = _swapped_symbols(answer, expected, sampler, key)
+    if swapped:
+        return [swapped]
+    return term_diagnoses(answer, expected, _motion(key))
+
+
+def _constant_factor(a: np.ndarray, k: np.ndarray, k_mag: np.ndarray) -> sp.Rational | None:
+    """The small rational r with answer = r · key at every point, if there is one."""
+    with np.errstate(all="ignore"):
+        usable = np.isfinite(k) & (np.abs(k) > 1e-9 * np.maximum(k_mag, 1e-300))
+        if usable.sum() < 2:
+            return None
+        ratio = a[usable] / k[usable]
+        first = ratio[0]
+        if not np.all(np.abs(ratio - first) <= 1e-8 * max(abs(first), 1e-300)) \
+                or not np.isfinite(first) or abs(first.imag) > 1e-9:
+            return None
+    value = first.real
+    if value == 0 or abs(value - 1) < 1e-9:
+        return None
+    fraction = Fraction(value).limit_denominator(12)
+    if abs(float(fraction) - value) > 1e-9 * abs(value) or fraction == 1:
+        return None
+    return sp.Rational(fraction.numerator, fraction.denominator)
+
+
+def _trig_arguments(expr: sp.Expr) -> list[sp.Expr]:
+    return sorted({f.args[0] for f in expr.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
+
+
+def _swapped_symbols(answer, expected, sampler, key) -> Diagnosis | None:
+    """One symbol written for another of the same kind (l3 for L3), or two exchanged."""
+    kinds = _kinds(key)
+    used = sorted(expected.free_symbols, key=lambda s: s.name)
+    a, a_mag = sampler.evaluate(answer)
+    # a symbol written for another shows up in the answer
+    candidates = sorted(answer.free_symbols & set(kinds), key=lambda s: s.name)
+    for right in used:
+        for wrong in candidates:
+            if wrong == right or kinds.get(wrong) != kinds.get(right):
+                continue
+            points = sampler.points
+            for mutual in ((False, True) if wrong in expected.free_symbols else (False,)):
+                override = {right: points[wrong], wrong: points[right]} if mutual else {right: points[wrong]}
+                k, k_mag = sampler.evaluate(expected, override)
+                if sampler.close(a, a_mag, k, k_mag):
+                    return Diagnosis("exchanged_symbols" if mutual else "swapped_symbols",
+                                     data={"wrong": wrong, "right": right})
+    return None
+
+
+# --------------------------------------------------------------------------- terms
+
+def _grouped(expr: sp.Expr, motion: set[sp.Symbol]) -> dict[sp.Expr, sp.Expr]:
+    """Expanded terms grouped by their motion factor: {c_2 θ̈_2: m_3 L_3 + m_3 l_3, ...}."""
+    groups: dict[sp.Expr, sp.Expr] = {}
+    for term in sp.Add.make_args(sp.expand(expr)):
+        if term == 0:
+            continue
+        constant, moving = [], []
+        for factor in sp.Mul.make_args(term):
+            (moving if factor.free_symbols & motion else constant).append(factor)
+        part = sp.Mul(*moving)
+        groups[part] = groups.get(part, 0) + sp.Mul(*constant)
+    return groups
+
+
+def _reduce_squares(expr: sp.Expr) -> sp.Expr:
+    """Write sin(x)^n (n >= 2) with cos(x)^2 = 1 - sin(x)^2 so identities cancel."""
+    def is_square(e):
+        return e.is_Pow and isinstance(e.base, sp.sin) and e.exp.is_Integer and e.exp >= 2
+
+    for _ in range(60):
+        reduced = sp.expand(expr.replace(is_square, lambda e: (1 - sp.cos(e.base.args[0]) ** 2)
+                                         * e.base ** (e.exp - 2)))
+        if reduced == expr:
+            return reduced
+        expr = reduced
+    return expr
+
+
+def trig_normal(expr: sp.Expr) -> sp.Expr:
+    """A polynomial normal form in sines and cosines: zero when ``expr`` is an identity of
+    products and powers of sin/cos of sums of angles (the usual robotics case)."""
+    return _reduce_squares(sp.expand(sp.expand_trig(expr)))
+
+
+def term_diagnoses(answer: sp.Expr, expected: sp.Expr, motion: set[sp.Symbol]) -> list[Diagnosis]:
+    """The difference with the key, term by term (the shorter of plain and trig-reduced)."""
+    plain = _compare_terms(answer, expected, motion)
+    if len(plain) > 1 and (answer.has(sp.sin) or expected.has(sp.sin)):
+        reduced = _compare_terms(_reduce_squares(answer), _reduce_squares(expected), motion)
+        if reduced and len(reduced) < len(plain):
+            plain = reduced
+    if len(plain) > _MAX_TERMS:
+        return plain[:_MAX_TERMS] + [Diagnosis("more_terms", data={"count": len(plain) - _MAX_TERMS})]
+    return plain or [Diagnosis("no_detail")]
+
+
+def _compare_terms(answer: sp.Expr, expected: sp.Expr, motion: set[sp.Symbol]) -> list[Diagnosis]:
+    wanted, written = _grouped(expected, motion), _grouped(answer, motion)
+    found: list[Diagnosis] = []
+    for part in list(wanted) + [p for p in written if p not in wanted]:
+        k = sp.expand(wanted.get(part, 0))
+        a = sp.expand(written.get(part, 0))
+        if sp.expand(a - k) == 0:
+            continue
+        if a == 0:
+            found.append(Diagnosis("missing_term", terms=(sp.factor(k) * part,)))
+        elif k == 0:
+            found.append(Diagnosis("extra_term", terms=(sp.factor(a) * part,)))
+        elif sp.expand(a + k) == 0:
+            found.append(Diagnosis("term_sign", terms=(sp.factor(k) * part,)))
+        else:
+            ratio = sp.cancel(a / k)
+            if ratio.is_Number:
+                found.append(Diagnosis("term_factor", terms=(sp.factor(k) * part,), data={"factor": ratio}))
+            else:
+                found += _compare_coefficients(a, k, part)
+    return found
+
+
+def _compare_coefficients(a: sp.Expr, k: sp.Expr, part: sp.Expr) -> list[Diagnosis]:
+    """Inside one motion group: which constant monomials are missing, extra or wrong."""
+    wanted, written = k.as_coefficients_dict(), a.as_coefficients_dict()
+    found = []
+    for monomial in list(wanted) + [m for m in written if m not in wanted]:
+        kc, ac = wanted.get(monomial, 0), written.get(monomial, 0)
+        if kc == ac:
+            continue
+        term = monomial * part
+        if ac == 0:
+            found.append(Diagnosis("missing_term", terms=(kc * term,)))
+        elif kc == 0:
+            found.append(Diagnosis("extra_term", terms=(ac * term,)))
+        elif ac == -kc:
+            found.append(Diagnosis("term_sign", terms=(kc * term,)))
+        else:
+            found.append(Diagnosis("coefficient", terms=(term,), data={"expected": kc, "got": ac}))
+    return found
+
+
+# --------------------------------------------------------------------------- matrices and numbers
+
+def _entry(index: int, shape: tuple[int, int]) -> tuple[int, ...]:
+    i, j = divmod(index, shape[1])
+    return (i + 1,) if shape[1] == 1 else (i + 1, j + 1)
+
+
+def entries_only(expected: sp.MatrixBase, right: Sequence[bool], base: str) -> list[Diagnosis]:
+    """Just which entries are wrong (when there is no time to say more)."""
+    return [Diagnosis("wrong_entry", entry=_entry(n, expected.shape), data={"result": base})
+            for n, ok in enumerate(right) if not ok]
+
+
+def diagnose_matrix(answer: sp.MatrixBase, expected: sp.MatrixBase, right: Sequence[bool], sampler,
+                    key, variants: Sequence[tuple], base: str) -> list[Diagnosis]:
+    """A known wrong matrix as a whole, else each wrong entry named with its mistake."""
+    def equal(x, y):
+        return all(sampler.same(p, q) for p, q in zip(x, y))
+
+    for kind, data, matrix in variants:
+        if equal(answer, matrix) and not equal(matrix, expected):
+            return [Diagnosis(kind, data=data)]
+    if expected.rows == expected.cols and expected.rows > 1 and equal(answer.T, expected):
+        return [Diagnosis("transposed")]
+    if not any(right) and equal(-answer, expected):
+        return [Diagnosis("sign")]
+    found = []
+    for n, ok in enumerate(right):
+        if ok:
+            continue
+        entry = _entry(n, expected.shape)
+        for diagnosis in diagnose(answer[n], expected[n], sampler, key):
+            found.append(replace(diagnosis, entry=entry, data={**diagnosis.data, "result": base}))
+    return found
+
+
+def diagnose_numbers(values: Sequence[complex], wanted: Sequence[complex], right: Sequence[bool],
+                     target) -> list[Diagnosis]:
+    """Wrong numbers: a sign, a power of ten (units?), or just the value expected."""
+    found = []
+    many = len(wanted) > 1
+    shape = target.value.shape if many else (1, 1)
+    for n, (a, k, ok) in enumerate(zip(values, wanted, right)):
+        if ok:
+            continue
+        extra = {"result": target.base} if many else {}
+        entry = _entry(n, shape) if many else None
+        if k != 0 and a != 0:
+            ratio = (a / k).real
+            exponent = round(np.log10(abs(ratio))) if ratio else 0
+            if abs(ratio + 1) < 0.005:
+                found.append(Diagnosis("sign", entry=entry, data=extra))
+                continue
+            if exponent and abs(abs(ratio) / 10.0 ** exponent - 1) < 0.005:
+                found.append(Diagnosis("power_of_ten", entry=entry, data={**extra, "exponent": exponent}))
+                continue
+        found.append(Diagnosis("numeric_value", entry=entry,
+                               data={**extra, "expected": k.real, "got": a.real}))
+    return found
+
+
+# --------------------------------------------------------------------------- sentences
+
+@lru_cache(maxsize=None)
+def prose(lang: str) -> Mapping[str, Any]:
+    """The checking prose of a language (``templates/i18n/<lang>/checking.yaml``)."""
+    import yaml
+    from robodyn import templates
+    text = (Path(templates.__file__).resolve().parent / "i18n" / lang / "checking.yaml") \
+        .read_text(encoding="utf-8")
+    return MappingProxyType(yaml.safe_load(text))
+
+
+_NAMES = {"tau": ("τ", r"\tau"), "M": ("M", "M"), "C": ("C", "C"), "G": ("G", "G"),
+          "center_of_mass": ("p_C", r"\mathbf{p}_C"), "inertia_com": ("I^C", r"\mathbf{I}^C")}
+
+
+def entry_name(result: str, entry: tuple[int, ...], style: str = "text") -> str:
+    """``M`` (1, 1) -> ``M_{1,1}``; ``inertia.1`` (1, 2) -> ``I^1_{1,2}``; ``tau`` (1,) -> ``τ_1``."""
+    root = result.removeprefix("numeric.")
+    text, tex = _NAMES.get(root, (root, root))
+    if root.startswith("inertia."):
+        frame = root.split(".", 1)[1]
+        text, tex = f"I^{frame}", rf"\mathbf{{I}}^{{{frame}}}"
+    index = ",".join(str(i) for i in entry)
+    return f"{text}_{{{index}}}" if style == "text" else f"{tex}_{{{index}}}"
+
+
+def _format(value: Any, style: str, joints: Mapping) -> str:
+    if isinstance(value, sp.Rational) and not value.is_Integer and _decimal(value):
+        return _decimal(value) if style == "text" else f"${_decimal(value)}$"
+    if isinstance(value, (sp.Basic, sp.MatrixBase)):
+        return line_text(value, joints) if style == "text" else f"${latex(value, joints=joints)}$"
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return str(value)
+
+
+def describe(diagnosis: Diagnosis, lang: str = "es", style: str = "text", joints: Sequence = ()) -> str:
+    """The sentence of one diagnosis; ``style`` is ``text`` (terminal, JSON) or ``latex`` (Markdown)."""
+    sentences = prose(lang)["feedback"]
+    indices = joint_indices(joints)
+    values = {name: _format(value, style, indices) for name, value in diagnosis.data.items()}
+    if diagnosis.terms:
+        values["term"] = _format(diagnosis.terms[0], style, indices)
+    text = re.sub(r"<<(\w+)>>", lambda m: values[m.group(1)], sentences[diagnosis.kind])
+    if diagnosis.entry:
+        name = entry_name(diagnosis.data.get("result", ""), diagnosis.entry, style)
+        name = name if style == "text" else f"${name}$"
+        text = re.sub(r"<<(\w+)>>", lambda m: {"name": name, "text": text}[m.group(1)], sentences["entry"])
+    return text
+
+
+def describe_all(diagnoses: Sequence[Diagnosis], lang: str = "es", style: str = "text",
+                 joints: Sequence = ()) -> str:
+    return "; ".join(describe(d, lang, style, joints) for d in diagnoses)
+
+
+# --------------------------------------------------------------------------- one-line notation
+
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+_SUBSCRIPT = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+
+
+def _decimal(value: sp.Rational) -> str | None:
+    """A rational whose denominator is a power of ten, as the decimal a student wrote."""
+    q = int(value.q)
+    digits = len(str(q)) - 1
+    if q != 10 ** digits or digits == 0:
+        return None
+    sign, p = ("-" if value.p < 0 else ""), abs(int(value.p))
+    whole, fraction = divmod(p, q)
+    return f"{sign}{whole}.{str(fraction).rjust(digits, '0').rstrip('0')}"
+
+
+class _LinePrinter(StrPrinter):
+    """One-line textbook notation for terminal feedback: m₁ d̈₁, g m₃ (L₃ + l₃) c₂, R²/20."""
+
+    def __init__(self, joints: Mapping[sp.Symbol, str]):
+        super().__init__({"order": "none"})
+        self._joints = joints
+
+    def _print_Symbol(self, e):
+        base, sub, dots = symbol_parts(e.name)
+        text = pretty_symbol(base + {0: "", 1: "dot", 2: "ddot"}[dots])
+        # digits have unicode subscripts; a mixed one (I_xx1) stays legible as _xx1
+        return text + (sub.translate(_SUBSCRIPT) if sub.isdigit() else f"_{sub}" if sub else "")
+
+    def _print_Rational(self, e):
+        return _decimal(e) or f"{e.p}/{e.q}"
+
+    def _trig(self, e, letter):
+        sub = _trig_subscript(e.args[0], self._joints)
+        if sub is not None:
+            return pretty_symbol(f"{letter}_{sub}")
+        return f"{type(e).__name__}({self._print(e.args[0])})"
+
+    def _print_sin(self, e):
+        return self._trig(e, "s")
+
+    def _print_cos(self, e):
+        return self._trig(e, "c")
+
+    def _print_Pow(self, e, rational=False):
+        if e.exp.is_Integer and e.exp > 1:
+            return self.parenthesize(e.base, PRECEDENCE["Pow"], strict=True) + str(e.exp).translate(_SUPERSCRIPT)
+        if e.exp == sp.S.Half:
+            return f"√({self._print(e.base)})"
+        return super()._print_Pow(e, rational)
+
+    def _print_Mul(self, e):
+        coefficient, rest = e.as_coeff_Mul()
+        sign = "-" if coefficient < 0 else ""
+        coefficient = abs(coefficient)
+        numerator, denominator = [], []
+        for factor in sorted(sp.Mul.make_args(rest), key=lambda f: _factor_rank(f, self._joints)):
+            base, exponent = factor.as_base_exp()
+            if exponent.is_Number and exponent < 0:
+                denominator.append(base ** -exponent)
+            elif factor != 1:
+                numerator.append(factor)
+        parts = [self.parenthesize(f, PRECEDENCE["Mul"], strict=False) for f in numerator]
+        if coefficient != 1 or not parts:
+            parts.insert(0, self._print(coefficient))
+        text = " ".join(parts)
+        if denominator:
+            below = " ".join(self.parenthesize(f, PRECEDENCE["Mul"], strict=False) for f in denominator)
+            text += "/" + (below if len(denominator) == 1 and precedence(denominator[0]) >= PRECEDENCE["Pow"]
+                           else f"({below})")
+        return sign + text
+
+    def _print_ImmutableDenseMatrix(self, e):
+        rows = ["[" + ", ".join(self._print(x) for x in e.row(i)) + "]" for i in range(e.rows)]
+        return "[" + ", ".join(rows) + "]"
+
+    _print_MutableDenseMatrix = _print_ImmutableDenseMatrix
+
+
+def line_text(expr: Any, joints: Mapping[sp.Symbol, str] | None = None) -> str:
+    """One line of textbook notation (``m₁ d̈₁``) for terminal and JSON feedback."""
+    return _LinePrinter(joints or {}).doprint(expr)

@@ -1,0 +1,197 @@
+"""The exercise model: frozen records built by :mod:`robodyn.solvers.exercise.loader`.
+
+Every quantity is a sympy object (``ImmutableMatrix`` for vectors and matrices), already
+checked for shape. Angles are radians here, whatever unit the file used.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+from typing import Literal, Mapping, Union
+
+import sympy as sp
+
+__all__ = [
+    "Text", "ConceptProblem", "Frame", "Region", "Body", "Quantity", "BodyProblem",
+    "Link", "Tool", "Robot", "RobotProblem", "Exercise", "Problem",
+    "SHAPES", "BODY_WANTS", "ROBOT_WANTS", "METHODS",
+]
+
+SHAPES = ("cuboid", "cylinder", "tube", "cone", "sphere", "rod", "custom")
+BODY_WANTS = ("mass", "center_of_mass", "inertia_com", "inertia")
+ROBOT_WANTS = ("kinematics", "jacobians", "energies", "dynamics", "matrices", "skew_symmetry")
+METHODS = ("newton-euler", "euler-lagrange", "both")
+
+
+@dataclass(frozen=True)
+class Text:
+    """A text in Spanish and/or English; ``get`` falls back to the other language."""
+
+    es: str | None = None
+    en: str | None = None
+
+    def get(self, lang: str) -> str:
+        primary = self.es if lang == "es" else self.en
+        return primary if primary is not None else (self.en if lang == "es" else self.es) or ""
+
+
+@dataclass(frozen=True)
+class ConceptProblem:
+    answer: Text
+    keywords: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Frame:
+    """A frame where the inertia tensor is wanted.
+
+    ``R`` is R_C^F (shape axes -> frame axes). Exactly one of ``origin`` (F's origin in shape
+    coordinates: x_F = R (x - origin)) and ``p_com`` (p_C^F, the centre of mass seen from F)
+    is set.
+    """
+
+    name: str
+    R: sp.ImmutableMatrix
+    origin: sp.ImmutableMatrix | None = None
+    p_com: sp.ImmutableMatrix | None = None
+
+
+@dataclass(frozen=True)
+class Region:
+    """An integration region: ``bounds`` innermost first, as (coordinate, lower, upper)."""
+
+    coordinates: Literal["cartesian", "cylindrical", "spherical"]
+    bounds: tuple[tuple[sp.Symbol, sp.Expr, sp.Expr], ...]
+
+
+@dataclass(frozen=True)
+class Body:
+    """A rigid body: a primitive shape with ``dimensions``, or a ``custom`` region."""
+
+    shape: str
+    dimensions: Mapping[str, sp.Expr] = field(default_factory=dict)
+    mass: sp.Expr | None = None
+    density: sp.Expr | None = None
+    region: Region | None = None
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "dimensions", MappingProxyType(dict(self.dimensions)))
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A number with a unit as written in ``values`` (``100 mm``); ``si`` is its SI value."""
+
+    value: sp.Expr
+    unit: str
+    si: sp.Expr
+
+
+@dataclass(frozen=True)
+class BodyProblem:
+    body: Body
+    frames: tuple[Frame, ...] = ()
+    want: tuple[str, ...] = BODY_WANTS
+    values: Mapping[sp.Symbol, Quantity] = field(default_factory=dict)
+    units: Mapping[str, str] = field(default_factory=dict)   # {"length": "mm", "mass": "g"}
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "values", MappingProxyType(dict(self.values)))
+        object.__setattr__(self, "units", MappingProxyType(dict(self.units)))
+
+
+@dataclass(frozen=True)
+class Link:
+    """One row of the DH table, with the link's inertial data.
+
+    ``theta`` and ``d`` are complete: for a revolute joint ``theta = q + offset``; for a
+    prismatic one ``d = q + offset``. In the modified convention ``alpha`` and ``a`` are
+    Craig's alpha_{i-1}, a_{i-1}; in the standard one they are alpha_i, a_i.
+    ``com`` is the centre of mass in the link's own frame; ``inertia`` is the 3x3 tensor
+    about the centre of mass with axes parallel to the link frame.
+    """
+
+    joint: Literal["revolute", "prismatic"]
+    q: sp.Symbol
+    alpha: sp.Expr
+    a: sp.Expr
+    d: sp.Expr
+    theta: sp.Expr
+    offset: sp.Expr
+    mass: sp.Expr
+    com: sp.ImmutableMatrix
+    inertia: sp.ImmutableMatrix
+
+    @property
+    def qd(self) -> sp.Symbol:
+        return sp.Symbol(f"{self.q.name}_dot", real=True)
+
+    @property
+    def qdd(self) -> sp.Symbol:
+        return sp.Symbol(f"{self.q.name}_ddot", real=True)
+
+
+@dataclass(frozen=True)
+class Tool:
+    alpha: sp.Expr
+    a: sp.Expr
+    d: sp.Expr
+    theta: sp.Expr
+
+
+@dataclass(frozen=True)
+class Robot:
+    convention: Literal["modified", "standard"]
+    links: tuple[Link, ...]
+    gravity: sp.ImmutableMatrix                      # gravitational acceleration, base frame
+    tool: Tool | None = None
+    tool_force: sp.ImmutableMatrix = sp.ImmutableMatrix([0, 0, 0])   # f_{N+1}, tool frame
+    tool_moment: sp.ImmutableMatrix = sp.ImmutableMatrix([0, 0, 0])  # n_{N+1}, tool frame
+    angles: Literal["degrees", "radians"] = "radians"   # how the file wrote them (for display)
+
+    @property
+    def q(self) -> tuple[sp.Symbol, ...]:
+        return tuple(link.q for link in self.links)
+
+    @property
+    def qd(self) -> tuple[sp.Symbol, ...]:
+        return tuple(link.qd for link in self.links)
+
+    @property
+    def qdd(self) -> tuple[sp.Symbol, ...]:
+        return tuple(link.qdd for link in self.links)
+
+
+@dataclass(frozen=True)
+class RobotProblem:
+    robot: Robot
+    method: Literal["newton-euler", "euler-lagrange", "both"] = "newton-euler"
+    want: tuple[str, ...] = ROBOT_WANTS
+    values: Mapping[sp.Symbol, sp.Expr] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "values", MappingProxyType(dict(self.values)))
+
+
+Problem = Union[ConceptProblem, BodyProblem, RobotProblem]
+
+
+@dataclass(frozen=True)
+class Exercise:
+    """One exercise file. ``kind`` is ``concept``, ``body`` or ``robot``."""
+
+    id: str
+    number: int | None
+    title: Text
+    statement: Text
+    kind: Literal["concept", "body", "robot"]
+    problem: Problem
+    source: Path | None = None
+    points: Mapping[str, float] = field(default_factory=dict)
+    symbols: Mapping[str, sp.Symbol] = field(default_factory=dict)   # every name in the file
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
+        object.__setattr__(self, "symbols", MappingProxyType(dict(self.symbols)))

@@ -1,0 +1,129 @@
+"""Units of the numeric values of body exercises: ``100 mm``, ``2700 kg/m^3``, ``g*mm^2``.
+
+A unit is a product of powers of known base units; its dimension is a (mass, length)
+exponent pair. Conversion factors are exact rationals, so ``100 mm`` is exactly 1/10 m.
+
+>>> parse_quantity("100 mm")
+(100, 'mm', 1/10)
+>>> convert(sympy.Rational(1, 10), "length", "mm")
+100
+"""
+
+from __future__ import annotations
+
+import re
+
+import sympy
+from sympy import Rational
+
+from robodyn.solvers.errors import ExpressionError
+
+__all__ = ["parse_unit", "parse_quantity", "convert", "unit_factor", "DIMENSIONS",
+           "unit_of", "SI_UNITS"]
+
+# factor to SI, and dimension (mass exponent, length exponent)
+_BASE_UNITS: dict[str, tuple[Rational, tuple[int, int]]] = {
+    "kg": (Rational(1), (1, 0)),
+    "g": (Rational(1, 1000), (1, 0)),
+    "mg": (Rational(1, 10**6), (1, 0)),
+    "t": (Rational(1000), (1, 0)),
+    "lb": (Rational(45359237, 10**8), (1, 0)),
+    "m": (Rational(1), (0, 1)),
+    "dm": (Rational(1, 10), (0, 1)),
+    "cm": (Rational(1, 100), (0, 1)),
+    "mm": (Rational(1, 1000), (0, 1)),
+    "km": (Rational(1000), (0, 1)),
+    "in": (Rational(254, 10**4), (0, 1)),
+    "ft": (Rational(3048, 10**4), (0, 1)),
+}
+
+#: the dimension of each kind of quantity a body exercise has
+DIMENSIONS: dict[str, tuple[int, int]] = {
+    "mass": (1, 0), "length": (0, 1), "density": (1, -3), "inertia": (1, 2),
+    "area": (0, 2), "volume": (0, 3), "dimensionless": (0, 0),
+}
+SI_UNITS = {"mass": "kg", "length": "m"}
+
+_TOKEN = re.compile(r"\s*([A-Za-z]+)\s*(?:(?:\^|\*\*)\s*(-?\d+)|([²³]))?\s*")
+_SUPERSCRIPTS = {"²": 2, "³": 3}
+
+
+def parse_unit(text: str) -> tuple[Rational, tuple[int, int]]:
+    """Return (factor to SI, (mass exponent, length exponent)) of a unit such as ``kg/m^3``."""
+    factor, mass_exp, length_exp = Rational(1), 0, 0
+    sign, position = 1, 0
+    text = text.strip()
+    if not text:
+        raise ExpressionError("empty unit", text, 0)
+    while position < len(text):
+        match = _TOKEN.match(text, position)
+        if not match or match.end() == position:
+            raise ExpressionError(f"cannot read the unit {text!r}", text, position)
+        name, power, superscript = match.groups()
+        if name not in _BASE_UNITS:
+            known = ", ".join(_BASE_UNITS)
+            raise ExpressionError(f"unknown unit {name!r} (known: {known})", text, match.start(1))
+        exponent = int(power) if power else _SUPERSCRIPTS.get(superscript, 1)
+        base_factor, (dm, dl) = _BASE_UNITS[name]
+        factor *= base_factor ** (sign * exponent)
+        mass_exp += sign * exponent * dm
+        length_exp += sign * exponent * dl
+        position = match.end()
+        if position < len(text):
+            separator = text[position]
+            if separator == "/":
+                sign = -1
+            elif separator in "*·.":
+                pass  # a product keeps the side of the slash it is on
+            else:
+                raise ExpressionError(f"unexpected {separator!r} in the unit {text!r}", text, position)
+            position += 1
+    return factor, (mass_exp, length_exp)
+
+
+def parse_quantity(text: str) -> tuple[Rational, str, Rational]:
+    """Split ``"100 mm"`` into (value, unit, SI value); the number is read exactly."""
+    match = re.fullmatch(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*", text)
+    if not match:
+        raise ExpressionError(f"expected a number and a unit, e.g. '100 mm', got {text!r}", text, 0)
+    value = Rational(match.group(1))
+    unit = match.group(2)
+    if not unit:
+        return value, "", value
+    factor, _ = parse_unit(unit)
+    return value, unit, value * factor
+
+
+def unit_factor(kind: str, units: dict[str, str]) -> Rational:
+    """SI value of one unit of ``kind`` (mass, length, density, inertia...) in ``units``."""
+    mass_exp, length_exp = DIMENSIONS[kind]
+    mass_factor, _ = parse_unit(units.get("mass", "kg"))
+    length_factor, _ = parse_unit(units.get("length", "m"))
+    return mass_factor ** mass_exp * length_factor ** length_exp
+
+
+def convert(si_value: sympy.Expr, kind: str, unit: str | dict[str, str]) -> sympy.Expr:
+    """Express an SI value of ``kind`` in ``unit`` (a unit string or a units mapping)."""
+    if isinstance(unit, str):
+        factor, dimension = parse_unit(unit)
+        if dimension != DIMENSIONS[kind]:
+            raise ExpressionError(f"{unit!r} is not a unit of {kind}", unit, 0)
+    else:
+        factor = unit_factor(kind, unit)
+    return si_value / factor
+
+
+def unit_of(kind: str, units: dict[str, str]) -> str:
+    """The unit string for ``kind`` in ``units``, e.g. ``g*mm^2`` for inertia in g and mm."""
+    mass = units.get("mass", "kg")
+    length = units.get("length", "m")
+    mass_exp, length_exp = DIMENSIONS[kind]
+    parts = []
+    if mass_exp:
+        parts.append(mass if mass_exp == 1 else f"{mass}^{mass_exp}")
+    if length_exp > 0:
+        parts.append(length if length_exp == 1 else f"{length}^{length_exp}")
+    text = "*".join(parts)
+    if length_exp < 0:
+        text += f"/{length}" + (f"^{-length_exp}" if length_exp != -1 else "")
+    return text

@@ -1,0 +1,159 @@
+"""Fast symbolic dynamics for big robots: Newton-Euler on a straight-line program.
+
+In: a :class:`~robodyn.solvers.exercise.model.Robot` (modified or standard DH, revolute and prismatic
+joints, optional tool and tool wrench) and optional ``values`` {symbol: number}.
+Out: :class:`CSEModel` -- τ(q, q̇, q̈), M(q), C(q, q̇), G(q), each a :class:`CSEBlock` of
+small assignments plus outputs, for the exporter (:mod:`robodyn.solvers.export.codegen`).
+
+How:
+- The recursion is the customized Newton-Euler of :mod:`robodyn.solvers.robots.cse.recursion`
+  (inertias about the joint-frame origins, base inertial parameters, c23 grouping of
+  parallel axes); every intermediate (sines and cosines, ω, ω̇, U, v̇, F, N, f, n
+  components) is named by a :class:`~robodyn.solvers.robots.cse.program.Program` as it is made.
+- Numeric parameters are made exact Rationals, so the zeros of a numeric DH table are
+  exact zeros and prune terms; they become floats only when code is printed.
+- A standard-DH robot is run in its joint frames (frame i' = frame i-1 moved by
+  RotZ(θ_i) TransZ(d_i), joint i along z_{i'}), which turns every row into a modified row
+  (α_{i-1}, a_{i-1}, d_i, θ_i); link data are carried from frame i into frame i' by
+  TransX(a_i) RotX(α_i). One recursion then serves both conventions.
+- M column j is Newton-Euler with q̇ = 0, no gravity and q̈ = e_j (only rows i ≥ j are
+  computed; M is symmetric). G is τ(q, 0, 0) with gravity and the tool wrench, as in
+  :mod:`robodyn.solvers.robots.matrix_form`, so τ = M q̈ + C q̇ + G.
+- C is the Christoffel matrix, by the polarised recursion: the velocity torques are
+  V(q̇) = Σ_jk Γ_ijk q̇_j q̇_k with Γ_ijk (Christoffel symbols of the first kind) symmetric
+  in j, k, so C(q, q̇) e_j = Σ_k Γ_ijk q̇_k = B(q̇, e_j), the symmetric bilinear form with
+  B(a, a) = V(a). Running the recursion with two velocities (a, b) and every quadratic
+  velocity product symmetrised (ω×Iω -> ½(ω_a×Iω_b + ω_b×Iω_a), ...) computes exactly B.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, replace
+from types import MappingProxyType
+from typing import Mapping, Sequence
+
+import sympy as sp
+
+from robodyn.solvers.robots.cse.program import ZERO3, CSEBlock, Program
+from robodyn.solvers.exercise.model import Robot
+from robodyn.solvers.robots.cse.recursion import Chain
+
+__all__ = ["CSEModel", "CSEBlock", "fast_model", "fast_tau", "exact_values"]
+
+
+
+@dataclass(frozen=True)
+class CSEModel:
+    """τ, M, C, G of one robot as straight-line programs over q, q̇, q̈ and ``parameters``
+    (the symbols ``values`` left free, sorted by name)."""
+
+    q: tuple[sp.Symbol, ...]
+    qd: tuple[sp.Symbol, ...]
+    qdd: tuple[sp.Symbol, ...]
+    parameters: tuple[sp.Symbol, ...]
+    tau: CSEBlock
+    M: CSEBlock
+    C: CSEBlock
+    G: CSEBlock
+
+    @property
+    def n(self) -> int:
+        return len(self.q)
+
+
+def exact_values(values: Mapping[sp.Symbol, object]) -> dict[sp.Symbol, sp.Expr]:
+    """``values`` with floats made exact Rationals of their shortest decimal (0.4318 -> 2159/5000)."""
+    return {symbol: _exact(value) for symbol, value in values.items()}
+
+
+def _exact(value) -> sp.Expr:
+    if isinstance(value, float):
+        return sp.Rational(repr(value))
+    value = value if isinstance(value, sp.Basic) else sp.Integer(value)
+    floats = {f: sp.Rational(repr(float(f))) for f in value.atoms(sp.Float)}
+    return value.xreplace(floats) if floats else value
+
+
+def _pick_prefix(symbols) -> str:
+    names = {s.name for s in symbols}
+    prefix = "x"
+    while any(name.startswith(prefix) and name[len(prefix):].isdigit() for name in names):
+        prefix += "x"
+    return prefix
+
+
+def _substituted(robot: Robot, values: Mapping[sp.Symbol, sp.Expr]) -> Robot:
+    """``robot`` with ``values`` put in (matched by name) and every float made exact."""
+    by_name = {getattr(k, "name", str(k)): v for k, v in exact_values(values).items()}
+
+    def put(x):
+        if isinstance(x, (int, float)):   # a Python number in a hand-built model
+            x = sp.Integer(x) if isinstance(x, int) else sp.Float(x)
+        x = _exact(x)
+        mapping = {s: by_name[s.name] for s in x.free_symbols if s.name in by_name}
+        return x.xreplace(mapping) if mapping else x
+
+    links = tuple(replace(link, **{f.name: put(getattr(link, f.name))
+                                   for f in fields(link) if f.name not in ("joint", "q")})
+                  for link in robot.links)
+    tool = None if robot.tool is None else replace(
+        robot.tool, **{f.name: put(getattr(robot.tool, f.name)) for f in fields(robot.tool)})
+    return replace(robot, links=links, tool=tool, gravity=put(robot.gravity),
+                   tool_force=put(robot.tool_force), tool_moment=put(robot.tool_moment))
+
+
+def _prepared(robot: Robot, values) -> tuple[Robot, Chain, tuple, bool]:
+    """The substituted robot, its chain, -gravity and whether a tool wrench acts."""
+    robot = _substituted(robot, values)
+    every = set(robot.q) | set(robot.qd) | set(robot.qdd)
+    every |= set(robot.gravity.free_symbols) | robot.tool_force.free_symbols | \
+        robot.tool_moment.free_symbols
+    for link in robot.links:
+        for part in (link.alpha, link.a, link.d, link.theta, link.mass, link.com, link.inertia):
+            every |= part.free_symbols
+    if robot.tool is not None:
+        for part in (robot.tool.alpha, robot.tool.a, robot.tool.d, robot.tool.theta):
+            every |= part.free_symbols
+    chain = Chain(robot, Program(_pick_prefix(every)))
+    has_wrench = any(e != 0 for e in (*robot.tool_force, *robot.tool_moment))
+    return robot, chain, tuple(-e for e in robot.gravity), has_wrench
+
+
+def fast_tau(robot: Robot, values: Mapping[sp.Symbol, sp.Expr] = MappingProxyType({})) -> CSEBlock:
+    """τ(q, q̇, q̈) alone (gravity and tool wrench included), as one CSE block."""
+    robot, chain, minus_g, has_wrench = _prepared(robot, values)
+    tau = chain.rne(robot.qd, None, robot.qdd, minus_g, has_wrench)
+    return chain.program.block(sp.Matrix(tau))
+
+
+def fast_model(robot: Robot, values: Mapping[sp.Symbol, sp.Expr] = MappingProxyType({})) -> CSEModel:
+    """τ, M, C (Christoffel) and G of ``robot`` with ``values`` baked in; see the module doc."""
+    robot, chain, minus_g, has_wrench = _prepared(robot, values)
+    program = chain.program
+    q, qd, qdd = robot.q, robot.qd, robot.qdd
+    n = len(q)
+    inputs = set(q) | set(qd) | set(qdd)
+    zeros = [sp.S.Zero] * n
+
+    tau = chain.rne(qd, None, qdd, minus_g, has_wrench)
+    G = chain.rne(zeros, None, zeros, minus_g, has_wrench)
+    M = sp.zeros(n, n)
+    for j in range(n):
+        unit = [sp.S.One if i == j else sp.S.Zero for i in range(n)]
+        column = chain.rne(zeros, None, unit, ZERO3, False, first=j)
+        for i, entry in enumerate(column, start=j):
+            M[i, j] = M[j, i] = entry
+    C = sp.zeros(n, n)
+    for j in range(n):
+        unit = [sp.S.One if i == j else sp.S.Zero for i in range(n)]
+        C[:, j] = sp.Matrix(chain.rne(qd, unit, zeros, ZERO3, False))
+    blocks = [program.block(sp.Matrix(tau)), program.block(M), program.block(C),
+              program.block(sp.Matrix(G))]
+    free = set()
+    for block in blocks:
+        free |= block.outputs.free_symbols
+        for _, expr in block.assignments:
+            free |= expr.free_symbols
+    parameters = tuple(sorted((s for s in free - inputs if not program.is_temp(s)),
+                              key=lambda s: s.name))
+    return CSEModel(q, qd, qdd, parameters, *blocks)

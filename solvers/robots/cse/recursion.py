@@ -1,0 +1,284 @@
+"""The customized Newton-Euler recursion (Khalil & Dombre, SYMORO) written into a Program.
+
+In: a :class:`~robodyn.solvers.exercise.model.Robot` whose parameters are already numbers or
+symbols of the caller's choice, and a :class:`~robodyn.solvers.robots.cse.program.Program`.
+Out: :class:`Chain` -- the robot as joint-frame bodies; :meth:`Chain.rne` writes joint
+forces τ for given (symbolic) velocities and accelerations into the program.
+
+Each link is described at its joint-frame ORIGIN: mass m, first moments MS = m c and the
+inertia J = I_C + m(|c|² 1 - c cᵀ) about the origin. With U = ω̇̃ + ω̃ω̃ (one 3x3 per link,
+shared by the child's origin acceleration and the link's own force)
+
+    v̇_child = Rᵀ (v̇ + U p_child),   F = m v̇ + U MS,   N = J ω̇ + ω × (J ω) + MS × v̇,
+    f = F + R_c f_c,   n = N + R_c n_c + p_c × (R_c f_c),   τ = n_z (revolute) or f_z,
+
+so the backward pass needs no centre-of-mass cross product. Every component is named on
+its own, so a block keeps only what its outputs read (only n_z and the f components the
+parent needs survive for τ).
+
+Two consecutive revolute joints with parallel axes (zero twist between them, as Puma joints
+2 and 3) are grouped: the second link's rotational quantities come straight from the first
+link's parent through RotX(α) RotZ(θ_j + θ_k), with cos(θ_j + θ_k) = c_j c_k - s_j s_k,
+the c23 of the textbooks.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import sympy as sp
+
+from robodyn.solvers.robots.cse.program import ZERO3, Program, Vec, add, cross, cross_z, matTvec, \
+    matvec, scale
+from robodyn.solvers.robots.kinematics import dh_transform
+from robodyn.solvers.exercise.model import Robot
+
+__all__ = ["Chain", "Body"]
+
+HALF = sp.Rational(1, 2)
+Z: Vec = (sp.S.Zero, sp.S.Zero, sp.S.One)
+Matrix3 = tuple  # three rows of three sympy expressions
+
+
+@dataclass(frozen=True)
+class Body:
+    """One moving link in its joint frame: R, p place it in its parent joint frame.
+
+    ``MS`` (first moments) and ``J`` (inertia) are about the joint-frame origin.
+    ``grouped`` is (R, index of the grandparent body or -1 for the base) when this joint is
+    parallel to its parent's and both are revolute, so that R = R_parent · RotZ(θ) is one
+    rotation RotX(α) RotZ(θ_parent + θ) from the grandparent's frame; None otherwise.
+    """
+
+    revolute: bool
+    R: Matrix3
+    p: Vec
+    mass: sp.Expr
+    MS: Vec
+    J: Matrix3
+    grouped: Matrix3 | None = None
+
+    @property
+    def massless(self) -> bool:
+        return self.mass == 0 and all(e == 0 for row in self.J for e in row)
+
+
+def _rows(matrix: sp.MatrixBase) -> Matrix3:
+    return tuple(tuple(matrix[i, j] for j in range(3)) for i in range(3))
+
+
+def _is_rot_z(R: Matrix3) -> bool:
+    """True when R is a rotation about z (third row and column e_z): a zero twist."""
+    return (R[2][2] == 1 and R[0][2] == 0 and R[1][2] == 0 and R[2][0] == 0 and R[2][1] == 0)
+
+
+class Chain:
+    """The robot as joint-frame bodies, geometry and inertias named once in ``program``."""
+
+    def __init__(self, robot: Robot, program: Program):
+        self.program = program
+        name = program.name
+        standard = robot.convention == "standard"
+        self.bodies: list[Body] = []
+        geometry, raw_inertia = [], []
+        previous = None   # the standard row before, whose (alpha, a) ends at this joint
+        previous_rot = None   # the previous body's rotation, before naming (for grouping)
+        for link in robot.links:
+            alpha, a = (previous.alpha, previous.a) if standard and previous else \
+                ((0, 0) if standard else (link.alpha, link.a))
+            T = dh_transform("modified", alpha, a, link.d, link.theta)
+            revolute = link.joint == "revolute"
+            trig = {}
+            if revolute:
+                trig = {sp.cos(link.theta): name(sp.cos(link.theta)),
+                        sp.sin(link.theta): name(sp.sin(link.theta))}
+            raw = _rows(T.xreplace(trig))
+            R = tuple(tuple(name(e) for e in row) for row in raw)
+            p = program.vec(T[i, 3] for i in range(3))
+            com, inertia = sp.Matrix(link.com), sp.Matrix(link.inertia)
+            if standard:   # link data from frame i into joint frame i'
+                post = dh_transform("modified", link.alpha, link.a, 0, 0)
+                Rp = post[:3, :3]
+                com = Rp * com + post[:3, 3]
+                inertia = Rp * inertia * Rp.T
+            m = link.mass
+            J = inertia + m * ((com.T * com)[0, 0] * sp.eye(3) - com * com.T)
+            raw_inertia.append([m, m * com, J, T.xreplace({link.theta: 0}) if revolute else T,
+                                revolute])
+            grouped = None
+            if revolute and previous_rot is not None and _is_rot_z(R) and \
+                    geometry[-1][0]:
+                # R_parent RotZ(θ) with c_j c_k - s_j s_k: the pair's cos(θ_j + θ_k) once.
+                grouped = tuple(tuple(name(sp.expand(e)) for e in row)
+                                for row in _product(previous_rot, raw))
+            geometry.append((revolute, R, p, grouped))
+            previous, previous_rot = link, (raw if revolute else None)
+        for (revolute, R, p, grouped), (m, MS, J) in zip(geometry, _regrouped(raw_inertia)):
+            self.bodies.append(Body(revolute, R, p, m, program.vec(MS),
+                                    tuple(program.vec(J[i, j] for j in range(3))
+                                          for i in range(3)), grouped))
+        # The tool frame seen from the last joint frame.
+        if standard:
+            last = robot.links[-1]
+            Te = dh_transform("modified", last.alpha, last.a, 0, 0)
+            if robot.tool is not None:
+                t = robot.tool
+                Te = Te * dh_transform("standard", t.alpha, t.a, t.d, t.theta)
+        elif robot.tool is not None:
+            t = robot.tool
+            Te = dh_transform("modified", t.alpha, t.a, t.d, t.theta)
+        else:
+            Te = sp.eye(4)
+        Re = _rows(Te)
+        pe = tuple(Te[i, 3] for i in range(3))
+        f_tool, n_tool = tuple(robot.tool_force), tuple(robot.tool_moment)
+        f_last = matvec(Re, f_tool)
+        self.tool_force = program.vec(f_last)
+        self.tool_moment = program.vec(add(matvec(Re, n_tool), cross(pe, f_last)))
+
+    def rne(self, qa: Sequence[sp.Expr], qb: Sequence[sp.Expr] | None, qdd: Sequence[sp.Expr],
+            base_acc: Vec, tool_wrench: bool, first: int = 0) -> list[sp.Expr]:
+        """Joint forces of the (polarised) recursion; rows ``first``.. only.
+
+        ``qb`` None means the ordinary recursion with velocities ``qa``; otherwise every
+        quadratic velocity term is the symmetric bilinear form of ``qa`` and ``qb`` (so with
+        ``qb`` = e_j the result is column j of the Christoffel matrix C).
+        """
+        name, vec = self.program.name, self.program.vec
+        same = qb is None
+        qb = qa if same else qb
+        wa = wb = dw = ZERO3
+        dv = vec(base_acc)
+        U = None   # the parent's U; None for the fixed base
+        history: list[tuple[Vec, Vec, Vec, Sequence]] = []   # (wa, wb, dw) per body
+        forces: list[tuple[Vec, Vec]] = []
+        for k, body in enumerate(self.bodies):
+            R, p = body.R, body.p
+            reach = dv if U is None else vec(add(dv, _matvec_named(name, U, p)))
+            dv = vec(matTvec(R, reach))
+            if body.grouped is not None:
+                # Rotational state straight from the grandparent, rate q̇_j + q̇_k.
+                g = body.grouped
+                pa, pb, pdw = history[k - 2][:3] if k >= 2 else (ZERO3, ZERO3, ZERO3)
+                rate_a, rate_b = qa[k - 1] + qa[k], qb[k - 1] + qb[k]
+                acc = qdd[k - 1] + qdd[k]
+                wa_in, dw_in = vec(matTvec(g, pa)), matTvec(g, pdw)
+                wb_in = wa_in if same else vec(matTvec(g, pb))
+            else:
+                rate_a, rate_b, acc = qa[k], qb[k], qdd[k]
+                wa_in, dw_in = vec(matTvec(R, wa)), matTvec(R, dw)
+                wb_in = wa_in if same else vec(matTvec(R, wb))
+            if body.revolute:
+                wa = vec(add(wa_in, scale(name(rate_a), Z)))
+                wb = wa if same else vec(add(wb_in, scale(name(rate_b), Z)))
+                spin = scale(name(rate_b), cross_z(wa_in)) if same else scale(HALF, add(
+                    scale(name(rate_b), cross_z(wa_in)), scale(name(rate_a), cross_z(wb_in))))
+                dw = vec(add(dw_in, spin, scale(name(acc), Z)))
+            else:
+                wa, wb = wa_in, wb_in
+                coriolis = scale(2 * qa[k], cross_z(wa)) if same else \
+                    add(scale(qb[k], cross_z(wa)), scale(qa[k], cross_z(wb)))
+                dv = vec(add(dv, coriolis, scale(qdd[k], Z)))
+                dw = vec(dw_in)
+            history.append((wa, wb, dw, None))
+            U = _u_matrix(name, dw, wa, wb, same)
+            if body.massless:
+                forces.append((ZERO3, ZERO3))
+                continue
+            F = vec(add(scale(body.mass, dv), _matvec_named(name, U, body.MS)))
+            Jwa = vec(matvec(body.J, wa))
+            gyro = cross(wa, Jwa) if same else \
+                scale(HALF, add(cross(wa, vec(matvec(body.J, wb))), cross(wb, Jwa)))
+            N = vec(add(matvec(body.J, dw), gyro, cross(body.MS, dv)))
+            forces.append((F, N))
+        f, n = (self.tool_force, self.tool_moment) if tool_wrench else (ZERO3, ZERO3)
+        R = p = None   # the child's placement; None while the child is the tool frame
+        tau: list[sp.Expr] = [sp.S.Zero] * len(self.bodies)
+        for k in range(len(self.bodies) - 1, first - 1, -1):
+            body = self.bodies[k]
+            F, N = forces[k]
+            if R is None:   # the tool wrench is already in this frame
+                f_in, n_in = f, n
+            else:
+                f_in = vec(matvec(R, f))
+                n_in = add(matvec(R, n), cross(p, f_in))
+            f = vec(add(f_in, F))
+            n = vec(add(n_in, N))
+            tau[k] = n[2] if body.revolute else f[2]
+            R, p = body.R, body.p
+        return tau[first:]
+
+
+def _regrouped(links: list) -> list[tuple[sp.Expr, sp.Matrix, sp.Matrix]]:
+    """(m, MS, J) per link after moving what a joint cannot feel onto the link before it.
+
+    ``links`` holds [m, MS, J, T, revolute] per link, about its joint-frame origin, T the
+    placement in the parent's joint frame. A revolute joint about z cannot feel a part of
+    its link that is symmetric about z and has no inertia about z -- mass m, first moment
+    (0, 0, MS_z), inertia diag(J_yy, J_yy, 0) --, and a prismatic joint cannot feel the
+    link's inertia J: that part moves with the parent link, so it is carried into the
+    parent's frame and added to its parameters (Khalil & Dombre's base inertial
+    parameters). What reaches the fixed base is dropped. Kinetic and potential energy are
+    unchanged as functions of (q, q̇), hence τ, M, C and G are too; the links' own
+    parameters get zeros (m, MS_z, J_yy of every revolute link), which prune the recursion.
+    """
+    links = [list(link) for link in links]
+    out = [None] * len(links)
+    for k in range(len(links) - 1, -1, -1):
+        m, MS, J, T, revolute = links[k]
+        if revolute:
+            moved_m, moved_MS = m, sp.Matrix([0, 0, MS[2]])
+            moved_J = sp.diag(J[1, 1], J[1, 1], 0)
+            out[k] = (sp.S.Zero, sp.Matrix([MS[0], MS[1], 0]), J - moved_J)
+        else:
+            moved_m, moved_MS, moved_J = sp.S.Zero, sp.zeros(3, 1), J
+            out[k] = (m, MS, sp.zeros(3, 3))
+        if k == 0:
+            continue
+        # The moved part in the parent's frame: rotation R, origin shift p.
+        R, p = T[:3, :3], T[:3, 3]
+        s = R * moved_MS
+        J_parent = R * moved_J * R.T + 2 * (s.T * p)[0, 0] * sp.eye(3) - s * p.T - p * s.T \
+            + moved_m * ((p.T * p)[0, 0] * sp.eye(3) - p * p.T)
+        parent = links[k - 1]
+        parent[0] = parent[0] + moved_m
+        parent[1] = parent[1] + s + moved_m * p
+        parent[2] = (parent[2] + J_parent).applyfunc(sp.expand)
+    return out
+
+
+def _product(A: Matrix3, B: Matrix3) -> Matrix3:
+    return tuple(tuple(sp.Add(*(A[i][k] * B[k][j] for k in range(3))) for j in range(3))
+                 for i in range(3))
+
+
+def _matvec_named(name, U: Matrix3, v: Vec) -> Vec:
+    """U v with each used entry of U named (an entry is shared by several products)."""
+    return tuple(sp.Add(*(name(U[i][j]) * v[j] for j in range(3) if v[j] != 0))
+                 for i in range(3))
+
+
+def _u_matrix(name, dw: Vec, wa: Vec, wb: Vec, same: bool) -> Matrix3:
+    """U = ω̇̃ + ω̃ω̃, or with ω̃_a ω̃_b symmetrised; products of ω components named once.
+
+    ω̃_a ω̃_b = ω_b ω_aᵀ - (ω_a · ω_b) 1, so its symmetric part has entries
+    ½(a_i b_j + a_j b_i) off the diagonal and -(a_j b_j + a_k b_k) on it.
+    """
+    def prod(i, j):
+        if same:
+            return name(wa[i] * wa[j])
+        return name(HALF * (wa[i] * wb[j] + wa[j] * wb[i]))
+
+    skew = ((0, -dw[2], dw[1]), (dw[2], 0, -dw[0]), (-dw[1], dw[0], 0))
+    rows = []
+    for i in range(3):
+        row = []
+        for j in range(3):
+            if i == j:
+                others = [k for k in range(3) if k != i]
+                row.append(-(prod(others[0], others[0]) + prod(others[1], others[1])))
+            else:
+                row.append(prod(min(i, j), max(i, j)) + skew[i][j])
+        rows.append(tuple(row))
+    return tuple(rows)

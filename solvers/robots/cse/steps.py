@@ -1,0 +1,60 @@
+"""The CSE form of a robot's dynamic model, for robots too big to read expanded.
+
+In: a robot exercise. Out: the results ``tau``, ``M``, ``C`` (Christoffel), ``G`` (nested
+expressions, exact), ``cse`` ({quantity: {"temporaries": [(name, expr)], "outputs": matrix}})
+and the steps that show the temporaries, then the outputs, as SYMORO and SymPyBotics print
+them. The model comes from :func:`robodyn.solvers.robots.cse.model.fast_model`.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from robodyn.solvers.robots.cse.program import CSEBlock
+from robodyn.solvers.robots.cse.model import fast_model
+from robodyn.solvers.exercise.model import Robot
+from robodyn.solvers.steps import Note, Step, section
+
+__all__ = ["QUANTITIES", "cse_results"]
+
+QUANTITIES = ("tau", "M", "C", "G")
+
+
+def cse_results(robot: Robot, values, want: set[str]) -> tuple[dict, list[Step], list[Note], dict]:
+    """(results, steps, notes, numeric) of the CSE form for what ``want`` asks for."""
+    quantities = [q for q in QUANTITIES
+                  if (q == "tau" and "dynamics" in want) or (q != "tau" and "matrices" in want)]
+    symbolic = fast_model(robot)
+    results: dict = {}
+    steps: list[Step] = [section("fast.cse")]
+    cse: dict = {}
+    for quantity in quantities:
+        block = _renamed(getattr(symbolic, quantity), _free_names(robot))
+        results[quantity] = block.expanded()
+        cse[quantity] = {"temporaries": list(block.assignments), "outputs": block.outputs}
+        steps.append(Step(f"fast.block.{quantity}", labels={"quantity": quantity},
+                          data={"assignments": tuple(block.assignments), "outputs": block.outputs}))
+    results["cse"] = cse
+    numeric: dict = {}
+    if values:
+        baked = fast_model(robot, values)
+        numeric = {quantity: getattr(baked, quantity).expanded() for quantity in quantities}
+    return results, steps, [Note("note.cse_form")], numeric
+
+
+def _free_names(robot: Robot) -> set[str]:
+    names = {q.name for q in robot.q + robot.qd + robot.qdd}
+    for link in robot.links:
+        for part in (link.alpha, link.a, link.d, link.theta, link.mass, link.com, link.inertia):
+            names |= {symbol.name for symbol in getattr(part, "free_symbols", ())}
+    return names | {symbol.name for symbol in robot.gravity.free_symbols}
+
+
+def _renamed(block: CSEBlock, taken: set[str]) -> CSEBlock:
+    """Temporaries renamed t1, t2, ... in order (another letter if t is taken), for reading."""
+    base = next(letter for letter in ("t", "u", "w", "z", "chi")
+                if not any(name.startswith(letter) and name[len(letter):].isdigit() for name in taken))
+    mapping = {temp: sp.Symbol(f"{base}{k}", real=True)
+               for k, (temp, _) in enumerate(block.assignments, start=1)}
+    assignments = tuple((mapping[temp], expr.xreplace(mapping)) for temp, expr in block.assignments)
+    return CSEBlock(assignments, sp.ImmutableMatrix(block.outputs.xreplace(mapping)))

@@ -1,0 +1,182 @@
+"""Forward kinematics and Jacobians of a DH robot, with their worked steps.
+
+In: a :class:`~robodyn.solvers.exercise.model.Robot` (modified or standard DH).
+Out: :class:`Kinematics` -- the link transforms T_i^{i-1} (and T_e^N), the transforms to the
+base T_i^0, the centres of mass p_{C_i}^0, the joint axes and origins in the base, and the
+Jacobians J_v (of each centre of mass), J_ω (base frame) and J_ω^{C_i} (link frame);
+:func:`kinematics_steps` records them as the source document shows them.
+
+Conventions:
+- modified (Craig): T_i^{i-1} = RotX(alpha_{i-1}) TransX(a_{i-1}) RotZ(theta_i) TransZ(d_i);
+  joint i acts along z_i;
+- standard: T_i^{i-1} = RotZ(theta_i) TransZ(d_i) TransX(a_i) RotX(alpha_i); joint i acts
+  along z_{i-1}.
+The tool frame {e} is one more row of the robot's own convention.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from robodyn.solvers.unevaluated import Degrees, times
+from robodyn.solvers.exercise.model import Robot
+from robodyn.solvers.robots.simplify import simplify_trig
+from robodyn.solvers.steps import Step, section
+
+__all__ = ["Kinematics", "dh_transform", "forward_kinematics", "kinematics_steps",
+           "rotation", "translation", "frame_names", "grouping_symbols"]
+
+
+def dh_transform(convention: str, alpha: sp.Expr, a: sp.Expr, d: sp.Expr,
+                 theta: sp.Expr) -> sp.ImmutableMatrix:
+    """The homogeneous transform of one DH row.
+
+    >>> dh_transform("modified", 0, 1, 2, 0)[:3, 3].T
+    Matrix([[1, 0, 2]])
+    """
+    ca, sa, ct, st = sp.cos(alpha), sp.sin(alpha), sp.cos(theta), sp.sin(theta)
+    if convention == "modified":
+        rows = [[ct, -st, 0, a],
+                [st * ca, ct * ca, -sa, -sa * d],
+                [st * sa, ct * sa, ca, ca * d],
+                [0, 0, 0, 1]]
+    else:
+        rows = [[ct, -st * ca, st * sa, a * ct],
+                [st, ct * ca, -ct * sa, a * st],
+                [0, sa, ca, d],
+                [0, 0, 0, 1]]
+    return sp.ImmutableMatrix(rows)
+
+
+def rotation(T: sp.MatrixBase) -> sp.ImmutableMatrix:
+    return sp.ImmutableMatrix(T[:3, :3])
+
+
+def translation(T: sp.MatrixBase) -> sp.ImmutableMatrix:
+    return sp.ImmutableMatrix(T[:3, 3])
+
+
+def frame_names(robot: Robot) -> tuple[str, ...]:
+    """"1".."N", plus "e" when the robot has a tool frame."""
+    names = tuple(str(i) for i in range(1, len(robot.links) + 1))
+    return names + (("e",) if robot.tool is not None else ())
+
+
+def grouping_symbols(robot: Robot) -> frozenset:
+    """Masses, inertias and gravity symbols: results are grouped by them when factored."""
+    symbols = set(robot.gravity.free_symbols)
+    for link in robot.links:
+        symbols |= link.mass.free_symbols | link.inertia.free_symbols
+    return frozenset(symbols)
+
+
+def _tidy(matrix: sp.MatrixBase, grouping=()) -> sp.ImmutableMatrix:
+    return sp.ImmutableMatrix(matrix.rows, matrix.cols,
+                              [simplify_trig(e, grouping) for e in matrix])
+
+
+@dataclass(frozen=True)
+class Kinematics:
+    """Everything position-level about a robot; tuples are indexed by link (0 = link 1).
+
+    ``link_T[k]`` is T_{k+1}^{k} (the tool's T_e^N last, if any); ``T0[k]`` is T_{k+1}^0;
+    ``axes0[k]`` and ``origins0[k]`` are joint k+1's axis and a point on it, base frame;
+    ``Jv[k]`` is the 3xN Jacobian of p_{C_{k+1}}^0, ``Jw[k]`` of link k+1's angular
+    velocity (base frame) and ``Jw_link[k]`` the same in link k+1's frame.
+    """
+
+    names: tuple[str, ...]
+    link_T: tuple[sp.ImmutableMatrix, ...]
+    T0: tuple[sp.ImmutableMatrix, ...]
+    com0: tuple[sp.ImmutableMatrix, ...]
+    axes0: tuple[sp.ImmutableMatrix, ...]
+    origins0: tuple[sp.ImmutableMatrix, ...]
+    Jv: tuple[sp.ImmutableMatrix, ...]
+    Jw: tuple[sp.ImmutableMatrix, ...]
+    Jw_link: tuple[sp.ImmutableMatrix, ...]
+
+
+def forward_kinematics(robot: Robot) -> Kinematics:
+    """Transforms, centres of mass and Jacobians of ``robot`` (entries trig-simplified)."""
+    rows = [(l.alpha, l.a, l.d, l.theta) for l in robot.links]
+    if robot.tool is not None:
+        t = robot.tool
+        rows.append((t.alpha, t.a, t.d, t.theta))
+    link_T = tuple(dh_transform(robot.convention, *row) for row in rows)
+    T0, current = [], sp.eye(4)
+    for T in link_T:
+        current = _tidy(current * T)
+        T0.append(current)
+    n = len(robot.links)
+    q = robot.q
+    com0 = tuple(_tidy(rotation(T0[k]) * robot.links[k].com + translation(T0[k])) for k in range(n))
+    if robot.convention == "modified":
+        frames = T0[:n]
+    else:
+        frames = [sp.ImmutableMatrix(sp.eye(4))] + T0[:n - 1]
+    axes0 = tuple(sp.ImmutableMatrix(F[:3, 2]) for F in frames)
+    origins0 = tuple(translation(F) for F in frames)
+    Jv, Jw, Jw_link = [], [], []
+    for k in range(n):
+        Jv.append(_tidy(com0[k].jacobian(sp.Matrix(q))))
+        columns = [axes0[j] if j <= k and robot.links[j].joint == "revolute" else sp.zeros(3, 1)
+                   for j in range(n)]
+        Jw_k = sp.ImmutableMatrix.hstack(*columns)
+        Jw.append(Jw_k)
+        Jw_link.append(_tidy(rotation(T0[k]).T * Jw_k))
+    return Kinematics(frame_names(robot), link_T, tuple(T0), com0, axes0, origins0,
+                      tuple(Jv), tuple(Jw), tuple(Jw_link))
+
+
+def _homogeneous(v: sp.MatrixBase) -> sp.ImmutableMatrix:
+    return sp.ImmutableMatrix([*v, 1])
+
+
+def _in_degrees(angle: sp.Expr) -> sp.Basic:
+    """A constant angle as the table wrote it (-90°); a joint variable stays as it is."""
+    if angle.free_symbols or angle == 0:
+        return angle
+    return Degrees(sp.nsimplify(angle * 180 / sp.pi))
+
+
+def kinematics_steps(robot: Robot, kin: Kinematics, jacobians: bool = True,
+                     detailed: bool = True) -> list[Step]:
+    """The kinematics as the source shows it: DH table, T_i^{i-1}, products, p_{C_i}^0, J.
+
+    With ``detailed`` false (big robots) only results are recorded, no substituted forms.
+    """
+    convention = robot.convention
+    steps = [section("robot.kinematics")]
+    shown = _in_degrees if robot.angles == "degrees" else (lambda angle: angle)
+    table = [(shown(l.alpha), l.a, l.d, shown(l.theta)) for l in robot.links]
+    if robot.tool is not None:
+        table.append((shown(robot.tool.alpha), robot.tool.a, robot.tool.d, shown(robot.tool.theta)))
+    steps.append(Step(f"kin.dh_table.{convention}",
+                      data={"rows": tuple((name, *row) for name, row in zip(kin.names, table))}))
+    parents = ("0",) + kin.names[:-1]
+    for name, parent, T in zip(kin.names, parents, kin.link_T):
+        steps.append(Step(f"kin.link_transform.{convention}", {"i": name, "p": parent}, (T,)))
+    for k in range(1, len(kin.names)):
+        name, parent = kin.names[k], kin.names[k - 1]
+        forms = ((times(kin.T0[k - 1], kin.link_T[k]), kin.T0[k]) if detailed else (kin.T0[k],))
+        steps.append(Step("kin.compose", {"i": name, "p": parent}, forms))
+    steps.append(Step("kin.done"))
+    if jacobians:
+        steps.append(section("robot.jacobians"))
+        for k, link in enumerate(robot.links):
+            name = kin.names[k]
+            forms = ((times(kin.T0[k], _homogeneous(link.com)), _homogeneous(kin.com0[k]))
+                     if detailed else (_homogeneous(kin.com0[k]),))
+            steps.append(Step("kin.com", {"i": name}, forms))
+        for k in range(len(robot.links)):
+            steps.append(Step("kin.jv", {"i": kin.names[k]}, (kin.Jv[k],)))
+        for k in range(len(robot.links)):
+            steps.append(Step("kin.jw", {"i": kin.names[k]}, (kin.Jw[k],)))
+        for k in range(len(robot.links)):
+            R = rotation(kin.T0[k])
+            forms = ((times(sp.Transpose(R), kin.Jw[k]), kin.Jw_link[k])
+                     if detailed else (kin.Jw_link[k],))
+            steps.append(Step("kin.jw_link", {"i": kin.names[k]}, forms))
+    return steps

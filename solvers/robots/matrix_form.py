@@ -1,0 +1,77 @@
+"""The matrix form M(q) q̈ + C(q, q̇) q̇ + G(q) = τ, and the skew-symmetry of Ṁ - 2C.
+
+In: τ (Nx1, linear in q̈ and quadratic in q̇) and optionally M (e.g. from the Jacobians).
+Out: :class:`Factorization` -- M (∂τ/∂q̈ when not given), C by Christoffel symbols
+C_kj = Σ_i ½ (∂M_kj/∂q_i + ∂M_ki/∂q_j - ∂M_ij/∂q_k) q̇_i, G = τ(q, 0, 0) (gravity and the
+tool wrench), Ṁ, Ṁ - 2C and whether it is skew-symmetric (proved exactly with
+:func:`~robodyn.solvers.robots.simplify.vanishes`), with their Steps.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from robodyn.solvers.exercise.model import Robot
+from robodyn.solvers.robots.simplify import readable_matrix, vanishes
+from robodyn.solvers.steps import Step, section
+
+__all__ = ["Factorization", "factorize", "christoffel_C", "mass_matrix_from_tau"]
+
+
+@dataclass(frozen=True)
+class Factorization:
+    M: sp.ImmutableMatrix
+    C: sp.ImmutableMatrix
+    G: sp.ImmutableMatrix
+    Mdot: sp.ImmutableMatrix
+    Mdot_minus_2C: sp.ImmutableMatrix
+    skew_symmetric: bool
+    steps: tuple[Step, ...]
+
+
+def mass_matrix_from_tau(tau: sp.MatrixBase, qdd) -> sp.ImmutableMatrix:
+    """M_ij = ∂τ_i/∂q̈_j (τ is linear in q̈)."""
+    return sp.ImmutableMatrix(len(tau), len(qdd), lambda i, j: sp.diff(tau[i], qdd[j]))
+
+
+def christoffel_C(M: sp.MatrixBase, q, qd) -> sp.ImmutableMatrix:
+    """The Christoffel C(q, q̇): C_kj = Σ_i c_ijk q̇_i, c_ijk = ½(∂_i M_kj + ∂_j M_ki - ∂_k M_ij)."""
+    n = len(q)
+    dM = [sp.diff(M, qi) for qi in q]   # dM[i][k, j] = ∂M_kj/∂q_i
+
+    def entry(k, j):
+        return sum(((dM[i][k, j] + dM[j][k, i] - dM[k][i, j]) * qd[i] for i in range(n)),
+                   sp.S.Zero) / 2
+
+    return sp.ImmutableMatrix(n, n, entry)
+
+
+def factorize(robot: Robot, tau: sp.MatrixBase, M: sp.MatrixBase | None = None,
+              grouping=()) -> Factorization:
+    """M, C, G, Ṁ, Ṁ - 2C of ``robot`` given its τ (and M if already known), in readable form."""
+    q, qd, qdd = robot.q, robot.qd, robot.qdd
+
+    def tidy(x):
+        return readable_matrix(x, q, qd, qdd, grouping)
+
+    M = tidy(M if M is not None else mass_matrix_from_tau(tau, qdd))
+    at_rest = {s: 0 for s in (*qd, *qdd)}
+    G = tidy(sp.ImmutableMatrix(tau).xreplace(at_rest))
+    C = tidy(christoffel_C(M, q, qd))
+    n = len(q)
+    Mdot = tidy(sum((sp.diff(M, q[i]) * qd[i] for i in range(n)), sp.zeros(n, n)))
+    S = tidy(Mdot - 2 * C)
+    skew = all(vanishes(S[i, j] + S[j, i]) for i in range(n) for j in range(i, n))
+    steps = [
+        section("fact"),
+        Step("fact.model", {}, ()),
+        Step("fact.M", {}, (M,)),
+        Step("fact.C", {}, (C,)),
+        Step("fact.G", {}, (G,)),
+        Step("fact.Mdot", {}, (Mdot,)),
+        Step("fact.Mdot_minus_2C", {}, (S,)),
+        Step("fact.skew.holds" if skew else "fact.skew.fails", {}, ()),
+    ]
+    return Factorization(M, C, G, Mdot, S, skew, tuple(steps))

@@ -1,0 +1,278 @@
+"""Simplification into the form a teacher writes, and exact zero tests for trig polynomials.
+
+In: sympy expressions polynomial in joint velocities/accelerations whose coefficients are
+polynomials in sin/cos of the joint angles (what kinematics and dynamics produce).
+Out:
+
+- :func:`readable` collects an expression by q̈_j and q̇_j q̇_k (then the rest), combines
+  ``c2 c3 - s2 s3`` into ``cos(theta2 + theta3)``, removes ``s² + c²`` where that shortens
+  the result, and factors each coefficient by "mass-like" symbols so shared factors such
+  as ``m3 (L3 + l3)`` stay visible -- never one giant expanded sum;
+- :func:`vanishes` decides exactly whether a trig polynomial is zero (methods agree,
+  skew-symmetry), by reducing it modulo ``sin² + cos² = 1``.
+
+Only ``expand``, ``collect``, hashed pair merges (angle sums, s² + c² = 1) and ``factor`` on small coefficients are used (no
+``simplify`` on big expressions), and coefficient simplification is cached.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Iterable, Sequence
+
+import sympy as sp
+
+from robodyn.solvers.expressions.numbers import as_sympy
+
+__all__ = ["readable", "readable_matrix", "simplify_trig", "combine_trig", "vanishes",
+           "matrices_equal"]
+
+
+def _trig_atoms(expr: sp.Expr) -> set[sp.Basic]:
+    return {a for a in expr.atoms(sp.sin, sp.cos)}
+
+
+class _TrigSum:
+    """An expanded sum as {(symbolic factor, trig monomial): rational number}.
+
+    Angle-sum identities and s² + c² = 1 are applied as pair merges between entries with
+    the same symbolic factor, found by hashing: each merge removes a term, so this is fast
+    and never lengthens the sum (sympy's ``TR10i`` searches pairs with heavy machinery).
+    """
+
+    def __init__(self, expr: sp.Expr):
+        self.terms: dict[tuple[sp.Expr, sp.Expr], sp.Expr] = {}
+        for term in sp.Add.make_args(expr):
+            number, rest = term.as_coeff_Mul()
+            trig, symbolic = [], []
+            for factor in sp.Mul.make_args(rest):
+                (trig if factor.has(sp.sin, sp.cos) else symbolic).append(factor)
+            self._add((sp.Mul(*symbolic), sp.Mul(*trig)), number)
+
+    def _add(self, key, number) -> None:
+        total = self.terms.get(key, 0) + number
+        if total == 0:
+            self.terms.pop(key, None)
+        else:
+            self.terms[key] = total
+
+    def _merge(self, key, partner, new_key, number) -> None:
+        del self.terms[key]
+        del self.terms[partner]
+        self._add(new_key, number)
+        self.queue.append(new_key)
+
+    def _try(self, key) -> bool:
+        number = self.terms.get(key)
+        if number is None:
+            return False
+        symbolic, trig = key
+        powers = trig.as_powers_dict()
+        factors = [f for f in powers if isinstance(f, (sp.sin, sp.cos))]
+        # Angle sums: cos a cos b -+ sin a sin b, sin a cos b +- cos a sin b.
+        for f in factors:
+            for g in factors:
+                if f is g or f.args[0] == g.args[0]:
+                    continue
+                a, b = f.args[0], g.args[0]
+                base = trig / (f * g)
+                if isinstance(f, sp.cos) and isinstance(g, sp.cos):
+                    if sp.default_sort_key(f) > sp.default_sort_key(g):
+                        continue
+                    partner = (symbolic, base * sp.sin(a) * sp.sin(b))
+                    other = self.terms.get(partner)
+                    if other == -number:
+                        self._merge(key, partner, (symbolic, base * sp.cos(a + b)), number)
+                        return True
+                    if other == number:
+                        self._merge(key, partner, (symbolic, base * sp.cos(a - b)), number)
+                        return True
+                elif isinstance(f, sp.sin) and isinstance(g, sp.cos):
+                    partner = (symbolic, base * sp.cos(a) * sp.sin(b))
+                    other = self.terms.get(partner)
+                    if other == number:
+                        self._merge(key, partner, (symbolic, base * sp.sin(a + b)), number)
+                        return True
+                    if other == -number:
+                        self._merge(key, partner, (symbolic, base * sp.sin(a - b)), number)
+                        return True
+        # Pythagoras: k s² R + k c² R = k R and k s² R - k R = -k c² R (and with s, c swapped).
+        for f in factors:
+            if powers[f] < 2:
+                continue
+            x = f.args[0]
+            g = sp.cos(x) if isinstance(f, sp.sin) else sp.sin(x)
+            base = trig / f ** 2
+            partner = (symbolic, base * g ** 2)
+            if self.terms.get(partner) == number:
+                self._merge(key, partner, (symbolic, base), number)
+                return True
+            partner = (symbolic, base)
+            if self.terms.get(partner) == -number:
+                self._merge(key, partner, (symbolic, base * g ** 2), -number)
+                return True
+        return False
+
+    def combined(self) -> sp.Expr:
+        self.queue = list(self.terms)
+        while self.queue:
+            self._try(self.queue.pop())
+        return sp.Add(*[number * symbolic * trig
+                        for (symbolic, trig), number in self.terms.items()])
+
+
+def combine_trig(expr: sp.Expr) -> sp.Expr:
+    """Angle sums combined and s² + c² removed in an expanded trig polynomial.
+
+    >>> t2, t3 = sp.symbols('theta2 theta3', real=True)
+    >>> combine_trig(sp.cos(t2)*sp.cos(t3) - sp.sin(t2)*sp.sin(t3) + sp.sin(t2)**2 + sp.cos(t2)**2)
+    cos(theta2 + theta3) + 1
+    """
+    expr = sp.expand(expr)
+    if expr.has(sp.Float):
+        # Float coefficients never match exactly: the pair search would only cost time.
+        return expr
+    return _TrigSum(expr).combined()
+
+
+def _degree(term: sp.Expr) -> int:
+    return sum(int(e) for b, e in term.as_powers_dict().items() if not b.is_number)
+
+
+def _factor_inner(poly: sp.Expr) -> sp.Expr:
+    """Factor a small polynomial if that gives a shorter product (``L3² + 2 L3 l3 + l3²``).
+
+    Sums of degree-1 terms are left to ``factor_terms``; factors that are pure trig sums
+    (``(c4 - s4)(c4 + s4)``) are refused: the source never writes them.
+    """
+    if not isinstance(poly, sp.Add) or len(poly.args) > 8:
+        return poly
+    if max(_degree(t) for t in poly.args) <= 1:
+        return poly
+    factored = sp.factor(poly)
+    for factor in sp.Mul.make_args(factored):
+        base = factor.base if isinstance(factor, sp.Pow) else factor
+        if isinstance(base, sp.Add) and all(t.as_independent(sp.sin, sp.cos)[0].is_number
+                                            for t in base.args):
+            return poly
+    if sp.count_ops(factored) < sp.count_ops(poly):
+        return factored
+    return poly
+
+
+@lru_cache(maxsize=8192)
+def _simplify_cached(expr: sp.Expr, grouping: frozenset) -> sp.Expr:
+    expr = sp.expand(expr)
+    if expr.is_number or not isinstance(expr, sp.Add) or expr.has(sp.Float):
+        return expr
+    if _trig_atoms(expr):
+        expr = _TrigSum(expr).combined()
+    if not isinstance(expr, sp.Add):
+        return expr
+    # Group the terms by their "mass-like" factor (m3, Ix3, g m3...) and, inside each group,
+    # by trig monomial; factor each inner coefficient (m3 (L3 + l3)², -(L3 + l3) s2).
+    groups: dict[sp.Expr, dict[sp.Expr, list[sp.Expr]]] = {}
+    for term in expr.args:
+        factors = sp.Mul.make_args(term)
+        mass = sp.Mul(*[f for f in factors if f.free_symbols and f.free_symbols <= grouping])
+        trig = sp.Mul(*[f for f in factors if f.has(sp.sin, sp.cos)])
+        rest = sp.Mul(*[f for f in factors
+                        if not (f.free_symbols and f.free_symbols <= grouping) and not f.has(sp.sin, sp.cos)])
+        groups.setdefault(mass, {}).setdefault(trig, []).append(rest)
+    pieces = []
+    for mass, by_trig in groups.items():
+        inner_terms = [_factor_inner(sp.Add(*rests)) * trig for trig, rests in by_trig.items()]
+        inner = sp.Add(*inner_terms)
+        if 1 < len(inner_terms) <= 4:
+            refactored = _factor_inner(sp.expand(inner))
+            if isinstance(refactored, sp.Mul):
+                inner = refactored
+        pieces.append(mass * inner)
+    return sp.factor_terms(sp.Add(*pieces))
+
+
+def simplify_trig(expr: sp.Expr, grouping: Iterable[sp.Symbol] = ()) -> sp.Expr:
+    """A coefficient (no q̇, q̈) simplified: angle sums combined, s² + c² removed, factored.
+
+    ``grouping`` lists the symbols by which terms are grouped before factoring (masses,
+    inertias, g): ``m3 L3 s2 + m3 l3 s2`` becomes ``m3 (L3 + l3) s2``.
+
+    >>> t2, t3, L = sp.symbols('theta2 theta3 L', real=True)
+    >>> simplify_trig(L*sp.cos(t2)*sp.cos(t3) - L*sp.sin(t2)*sp.sin(t3))
+    L*cos(theta2 + theta3)
+    """
+    return _simplify_cached(as_sympy(expr), frozenset(grouping))
+
+
+def _split(term: sp.Expr, motion: frozenset) -> tuple[sp.Expr, sp.Expr]:
+    """Split a product into (monomial in q̇/q̈, coefficient)."""
+    monomial, coefficient = [], []
+    for factor in sp.Mul.make_args(term):
+        base = factor.base if isinstance(factor, sp.Pow) else factor
+        (monomial if base in motion else coefficient).append(factor)
+    return sp.Mul(*monomial), sp.Mul(*coefficient)
+
+
+def readable(expr: sp.Expr, q: Sequence[sp.Symbol] = (), qd: Sequence[sp.Symbol] = (),
+             qdd: Sequence[sp.Symbol] = (), grouping: Iterable[sp.Symbol] = ()) -> sp.Expr:
+    """``expr`` collected by q̈_j, then q̇_j q̇_k, then the rest, each coefficient simplified.
+
+    ``q`` is accepted for symmetry with the other helpers (the angles are found from the
+    expression itself). Terms are returned as one ``Add``; the printer orders them.
+    """
+    motion = frozenset(qd) | frozenset(qdd)
+    expr = sp.expand(as_sympy(expr))
+    collected: dict[sp.Expr, list[sp.Expr]] = {}
+    for term in sp.Add.make_args(expr):
+        monomial, coefficient = _split(term, motion)
+        collected.setdefault(monomial, []).append(coefficient)
+    grouping = frozenset(grouping)
+    return sp.Add(*[simplify_trig(sp.Add(*coefficients), grouping) * monomial
+                    for monomial, coefficients in collected.items()])
+
+
+def readable_matrix(matrix: sp.MatrixBase, q: Sequence[sp.Symbol] = (),
+                    qd: Sequence[sp.Symbol] = (), qdd: Sequence[sp.Symbol] = (),
+                    grouping: Iterable[sp.Symbol] = ()) -> sp.ImmutableMatrix:
+    """:func:`readable` applied entry by entry; returns an ``ImmutableMatrix``."""
+    grouping = tuple(grouping)
+    return sp.ImmutableMatrix(matrix.rows, matrix.cols,
+                              [readable(e, q, qd, qdd, grouping) for e in matrix])
+
+
+def _canonical(expr: sp.Expr) -> sp.Expr:
+    """Expand trig sums into single angles and reduce modulo sin² + cos² = 1 (sin degree ≤ 1)."""
+    expr = sp.expand(sp.expand_trig(sp.expand(expr)))
+    args = sorted({a.args[0] for a in _trig_atoms(expr)}, key=sp.default_sort_key)
+    if not args:
+        return expr
+    sines = {x: sp.Dummy(f"s_{i}") for i, x in enumerate(args)}
+    cosines = {x: sp.Dummy(f"c_{i}") for i, x in enumerate(args)}
+    replacements = {sp.sin(x): sines[x] for x in args}
+    replacements.update({sp.cos(x): cosines[x] for x in args})
+    expr = sp.expand(expr.xreplace(replacements))
+    reduced = []
+    for term in sp.Add.make_args(expr):
+        powers = term.as_powers_dict()
+        factor = term
+        for x, s in sines.items():
+            e = powers.get(s, 0)
+            if e >= 2:
+                factor = factor / s ** (e - e % 2) * (1 - cosines[x] ** 2) ** (e // 2)
+        reduced.append(factor)
+    return sp.expand(sp.Add(*reduced))
+
+
+def vanishes(expr: sp.Expr) -> bool:
+    """True when ``expr`` is identically zero as a trig polynomial of independent angles.
+
+    Exact: after expanding angle sums, the monomials with sin degree ≤ 1 are independent.
+    (Angles must be independent symbols, as joint variables are; constant angles have
+    already evaluated to numbers.)
+    """
+    return _canonical(expr) == 0
+
+
+def matrices_equal(a: sp.MatrixBase, b: sp.MatrixBase) -> bool:
+    """Entry-wise :func:`vanishes` of ``a - b``."""
+    return a.shape == b.shape and all(vanishes(x - y) for x, y in zip(a, b))

@@ -1,0 +1,89 @@
+"""Reading answer files: YAML per student, class CSV, and every way a file can be bad."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from robodyn.solvers.checking.answers import AnswerItem, answer_files, read_answers
+from robodyn.solvers.errors import ExerciseError
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "answers"
+
+
+def test_a_student_yaml_gives_every_answer_with_its_line():
+    (student,), errors = read_answers(DATA / "class" / "S01.yaml")
+    assert errors == []
+    assert (student.id, student.name) == ("S01", "Lucía Fernández")
+    assert student.items[0] == AnswerItem(
+        "u05-e10", "tau.1",
+        "(m1+m2+m3)*d1_ddot - m3*(L3+l3)*(theta2_ddot*sin(theta2) + theta2_dot**2*cos(theta2))", 5)
+    assert [(i.exercise, i.item, i.line) for i in student.items[1:]] == [
+        ("u05-e10", "M.1.1", 6), ("u05-e10", "G.2", 7), ("u05-e09", "center_of_mass", 9),
+        ("u05-e09", "numeric.mass", 10)]
+    assert student.items[3].answer == r"\begin{pmatrix} 0 \\ 0 \\ \frac{h}{4} \end{pmatrix}"
+
+
+def test_a_yaml_number_counts_as_its_text():
+    (student,), _ = read_answers(DATA / "class" / "S02.yaml")
+    answers = {item.item: item.answer for item in student.items}
+    # 2827.430 as a float would be "2827.43"; 0 would be the int 0
+    assert answers["numeric.mass"] == "2827.430"
+    assert answers["center_of_mass.1"] == "0"
+
+
+def test_a_class_csv_with_a_bom_groups_rows_by_student():
+    students, errors = read_answers(DATA / "class" / "class.csv")
+    assert errors == []
+    assert [(s.id, s.name) for s in students] == [("S10", "Ana López"), ("S11", "Juan Pérez")]
+    assert [(i.item, i.answer, i.line) for i in students[0].items] == [
+        ("M.1.1", "m1 + m2 + m3", 2), ("G.2", "g*m3*(L3 + l3)*cos(theta2)", 4)]
+
+
+@pytest.mark.parametrize("name, line, words", [
+    ("duplicate.yaml", 5, "duplicate key"),
+    ("syntax.yaml", 4, "YAML syntax error"),
+    ("latin1.yaml", 1, "not UTF-8"),
+    ("missing-column.csv", 1, "missing column student_name"),
+])
+def test_a_bad_file_is_one_located_error_and_no_students(name, line, words):
+    students, errors = read_answers(DATA / "bad" / name)
+    assert students == []
+    (error,) = errors
+    assert error.file == str(DATA / "bad" / name)
+    assert error.line == line
+    assert words in error.message
+
+
+def test_a_duplicate_csv_row_rejects_that_student_only():
+    students, errors = read_answers(DATA / "bad" / "duplicate-row.csv")
+    assert [s.id for s in students] == ["S31"]
+    (error,) = errors
+    assert error.line == 4 and "duplicate key" in error.message and "line 2" in error.message
+
+
+def test_an_answer_that_is_a_yaml_list_is_flagged_not_guessed(tmp_path):
+    path = tmp_path / "list.yaml"
+    path.write_text("student: {id: L1}\nanswers:\n  u05-e10: {G: [0, 1, 0]}\n", encoding="utf-8")
+    (student,), errors = read_answers(path)
+    assert errors == [] and student.items[0].problem and student.items[0].answer == ""
+
+
+def test_unknown_top_level_keys_are_errors(tmp_path):
+    path = tmp_path / "extra.yaml"
+    path.write_text("student: {id: X}\nanswers: {}\ngrade: 10\n", encoding="utf-8")
+    _, (error,) = read_answers(path)
+    assert error.line == 3 and "unknown key" in error.message
+
+
+def test_folders_expand_to_answer_files_and_skip_exercise_files():
+    found = answer_files([DATA])
+    names = sorted(p.name for p in found)
+    assert "cuboid-frames.yaml" not in names          # an exercise file (no 'student:')
+    assert {"S01.yaml", "S02.yaml", "class.csv", "duplicate.yaml", "latin1.yaml"} <= set(names)
+
+
+def test_a_missing_path_is_an_error():
+    with pytest.raises(ExerciseError, match="no such file"):
+        answer_files([DATA / "nowhere.yaml"])

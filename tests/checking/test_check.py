@@ -1,0 +1,275 @@
+"""Equivalence, verdicts and scores of `robodyn check`, against the seed's exercises.
+
+The keys are robodyn's own solutions of the seed's exercises 9 (cone) and 10 (PRR robot),
+whose closed forms are in the source document; the answers are written the many ways a
+student writes the same result, and a few hostile ways nobody should.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+from robodyn.solvers.checking.answers import AnswerItem
+from robodyn.solvers.checking.check import (
+    Settings, check_item, load_keys, resolve, split_unit, time_limit,
+)
+
+EXERCISES = Path(__file__).resolve().parents[2] / "exercises" / "unidad05"
+DATA = Path(__file__).resolve().parents[1] / "data" / "answers"
+
+# The seed's tau_1 with the m_1 the source drops (see u05-e10.yaml).
+TAU_1 = "(m1+m2+m3)*d1_ddot - m3*(L3+l3)*(theta2_ddot*sin(theta2) + theta2_dot**2*cos(theta2))"
+
+
+@pytest.fixture(scope="module")
+def keys():
+    return load_keys([EXERCISES / "u05-e09.yaml", EXERCISES / "u05-e10.yaml", DATA / "keys"])
+
+
+def grade(keys, exercise, item, text, settings=Settings()):
+    return check_item(keys.get(exercise), AnswerItem(exercise, item, text), settings)
+
+
+# --------------------------------------------------------------------------- right, written differently
+
+@pytest.mark.parametrize("item, text", [
+    # tau_1 expanded, factored, in LaTeX, with the motion terms in another order
+    ("tau.1", TAU_1),
+    ("tau.1", "m1*d1_ddot + m2*d1_ddot + m3*d1_ddot - L3*m3*theta2_ddot*sin(theta2) - l3*m3*theta2_ddot*sin(theta2)"
+              " - L3*m3*theta2_dot^2*cos(theta2) - l3*m3*theta2_dot^2*cos(theta2)"),
+    ("tau.1", r"(m_1 + m_2 + m_3) \ddot{d}_1 - m_3 (L_3 + l_3) \ddot{\theta}_2 \sin\theta_2"
+              r" - m_3 (L_3 + l_3) \dot{\theta}_2^2 \cos\theta_2"),
+    # M_22 with cos^2 = 1 - sin^2 (the trig identity must not matter)
+    ("M.2.2", "Ix3*sin(theta3)^2 + Iy3*cos(theta3)^2 + m3*(L3+l3)^2 + Iz2"),
+    ("M.2.2", "Ix3*sin(theta3)^2 + Iy3*(1 - sin(theta3)^2) + m3*(L3^2 + 2*L3*l3 + l3^2) + Iz2"),
+    ("M.2.2", "Iy3 + (Ix3 - Iy3) sin(theta3)^2 + m3 (L3 + l3)^2 + Iz2"),
+    # tau_3 with the double angle: s3 c3 = sin(2 theta3)/2
+    ("tau.3", "Iz3*theta3_ddot + (Iy3 - Ix3)*theta2_dot^2*sin(2*theta3)/2"),
+    # G as a row vector and as a LaTeX column
+    ("G", "[0, g*m3*(L3 + l3)*cos(theta2), 0]"),
+    ("G", r"\begin{pmatrix} 0 \\ m_3 g (L_3 + l_3) \cos\theta_2 \\ 0 \end{pmatrix}"),
+    ("G.2", r"g m_3 \left(L_3 + l_3\right) \cos{\left(\theta_2\right)}"),
+])
+def test_right_answers_written_differently_are_correct(keys, item, text):
+    result = grade(keys, "u05-e10", item, text)
+    assert result.verdict == "correct", result.diagnoses
+    assert result.score == 1.0 and result.max_score == 1.0
+    assert result.notes == ()
+
+
+@pytest.mark.parametrize("item, text", [
+    # the cone of exercise 9: I^1 = diag(3/20 m R^2 + 1/10 m h^2, same, 3/10 m R^2)
+    ("inertia.1", "[[3*m*R**2/20 + m*h**2/10, 0, 0], [0, 3*m*R**2/20 + m*h**2/10, 0], [0, 0, 3*m*R**2/10]]"),
+    ("inertia.1", "[[0.15 m R^2 + 0.1 m h^2, 0, 0], [0, 0.15 m R^2 + 0.1 m h^2, 0], [0, 0, 0.3 m R^2]]"),
+    ("inertia.1", "[[m (3 R^2 + 2 h^2)/20, 0, 0], [0, m (3 R^2 + 2 h^2)/20, 0], [0, 0, 3 m R^2/10]]"),
+    ("inertia.1.1.1", r"\frac{3}{20} m R^2 + \frac{1}{10} m h^2"),
+    ("inertia.1.3.3", "0.3*R^2*m"),
+    ("center_of_mass", "[0, 0, h/4]"),
+    ("center_of_mass.3", "0.25 h"),
+    ("mass", "pi R^2 h rho / 3"),
+])
+def test_cone_results_as_decimals_fractions_and_latex_are_correct(keys, item, text):
+    assert grade(keys, "u05-e09", item, text).verdict == "correct"
+
+
+def test_a_rounded_constant_within_tolerance_is_accepted_with_a_note(keys):
+    # 1e-10 relative: inside the 1e-8 tolerance, but symbolically not the key
+    result = grade(keys, "u05-e09", "inertia.1.1.1", "0.15 m R^2 + 0.1 m h^2 + 0.0000000001 m R^2")
+    assert result.verdict == "correct"
+    assert [note.kind for note in result.notes] == ["within_tolerance"]
+
+
+def test_a_decimal_that_is_only_close_is_wrong(keys):
+    # 0.3333 m R^2 is 0.01 % off 1/3: far beyond 1e-8
+    assert grade(keys, "u05-e09", "inertia.1.3.3", "0.29999 m R^2").verdict == "incorrect"
+
+
+# --------------------------------------------------------------------------- partial credit and points
+
+def test_mass_matrix_missing_m1_is_partial_with_eight_of_nine_entries(keys):
+    # the seed's M: every entry right except M_11 = m2 + m3
+    seed_M = ("[[m2 + m3, -m3*(L3+l3)*sin(theta2), 0],"
+              " [-m3*(L3+l3)*sin(theta2), Ix3*sin(theta3)^2 + Iy3*cos(theta3)^2 + m3*(L3+l3)^2 + Iz2, 0],"
+              " [0, 0, Iz3]]")
+    result = grade(keys, "u05-e10", "M", seed_M)
+    assert result.verdict == "partial"
+    assert result.score == pytest.approx(8 / 9, abs=1e-6)
+    assert [d.entry for d in result.diagnoses] == [(1, 1)]
+
+
+def test_points_of_the_exercise_file_scale_the_score(keys):
+    # t-cuboid sets points: {inertia.1: 2}; the centre-of-mass tensor gets the 6 zero products right
+    centre = "[[m (b^2 + c^2)/12, 0, 0], [0, m (a^2 + c^2)/12, 0], [0, 0, m (a^2 + b^2)/12]]"
+    result = grade(keys, "t-cuboid", "inertia.1", centre)
+    assert result.max_score == 2.0
+    assert result.verdict == "partial"
+    assert result.score == pytest.approx(2 * 6 / 9, abs=1e-6)
+
+
+def test_a_vector_with_the_wrong_shape_is_incorrect(keys):
+    result = grade(keys, "u05-e10", "G", "[0, g*m3*(L3 + l3)*cos(theta2)]")
+    assert result.verdict == "incorrect"
+    assert result.diagnoses[0].kind == "shape"
+    assert result.diagnoses[0].data == {"expected": "3×1", "got": "2×1"}
+
+
+# --------------------------------------------------------------------------- C
+
+def _christoffel_variants(keys):
+    key = keys["u05-e10"]
+    q1, q2, q3 = key.qd
+    C = key.results["C"]
+    # u, v are both orthogonal to q̇, so S = u v^T - v u^T is skew with S q̇ = 0
+    u = sp.Matrix([q2, -q1, 0])
+    v = sp.Matrix([q3, 0, -q1])
+    skew = u * v.T - v * u.T
+    not_skew = u * v.T
+    return C + skew, C + not_skew
+
+
+def _matrix_text(matrix) -> str:
+    return "[" + ", ".join("[" + ", ".join(str(x) for x in matrix.row(i)) + "]" for i in range(matrix.rows)) + "]"
+
+
+def test_a_coriolis_matrix_other_than_christoffels_with_skew_mdot_minus_2c_is_correct(keys):
+    other, _ = _christoffel_variants(keys)
+    result = grade(keys, "u05-e10", "C", _matrix_text(other))
+    assert result.verdict == "correct"
+    assert [note.kind for note in result.notes] == ["not_christoffel"]
+
+
+def test_a_coriolis_matrix_with_right_c_qdot_but_no_skew_symmetry_is_not_correct(keys):
+    _, other = _christoffel_variants(keys)
+    result = grade(keys, "u05-e10", "C", _matrix_text(other))
+    assert result.verdict in ("partial", "incorrect")
+    assert [d.kind for d in result.diagnoses] == ["not_skew"]
+
+
+def test_entries_of_c_compare_with_the_christoffel_symbols(keys):
+    other, _ = _christoffel_variants(keys)
+    # C_12 of the other split is not Christoffel's C_12, although C q̇ agrees
+    assert grade(keys, "u05-e10", "C.1.2", str(other[0, 1])).verdict == "incorrect"
+    assert grade(keys, "u05-e10", "C.1.2", "-m3*(L3+l3)*theta2_dot*cos(theta2)").verdict == "correct"
+
+
+# --------------------------------------------------------------------------- numeric answers
+
+@pytest.mark.parametrize("text, verdict", [
+    ("2827.43 g", "correct"),          # the seed's number
+    ("2.83 kg", "correct"),            # 0.09 % off, answers are rounded
+    ("2827.43", "correct"),            # no unit: the exercise's units (g)
+    ("2850 g", "incorrect"),           # 0.8 % off
+    ("2.82743", "incorrect"),          # kg written without the unit
+    ("2827.43 mm", "invalid"),         # not a mass
+])
+def test_numeric_mass_of_the_cone_with_units_and_tolerance(keys, text, verdict):
+    assert grade(keys, "u05-e09", "numeric.mass", text).verdict == verdict
+
+
+def test_numeric_inertia_matrix_in_other_units(keys):
+    # 7.0686e6 g mm^2 = 7.0686e-3 kg m^2
+    text = "[[7.0686e-3, 0, 0], [0, 7.0686e-3, 0], [0, 0, 8.4823e-3]] kg*m^2"
+    assert grade(keys, "u05-e09", "numeric.inertia.1", text).verdict == "correct"
+    assert grade(keys, "u05-e09", "numeric.inertia.1.3.3", "8.4823e6 g mm^2").verdict == "correct"
+
+
+def test_split_unit_keeps_the_number_and_the_unit_apart():
+    assert split_unit("7.0686e6 g*mm^2") == ("7.0686e6", "g*mm^2")
+    assert split_unit("7.0686e6 g mm^2") == ("7.0686e6", "g*mm^2")
+    assert split_unit("[[1, 0], [0, 2]] kg") == ("[[1, 0], [0, 2]]", "kg")
+    assert split_unit("2827.43") == ("2827.43", "")
+
+
+# --------------------------------------------------------------------------- items that do not exist
+
+def test_unknown_item_and_unknown_exercise_are_invalid_and_worth_nothing(keys):
+    unknown_item = grade(keys, "u05-e10", "tau.4", "0")
+    assert unknown_item.verdict == "invalid" and unknown_item.max_score == 0
+    assert unknown_item.diagnoses[0].kind == "unknown_item"
+    unknown_exercise = grade(keys, "u05-e99", "tau.1", "0")
+    assert unknown_exercise.verdict == "invalid" and unknown_exercise.diagnoses[0].kind == "unknown_exercise"
+
+
+def test_item_paths_resolve_whole_results_and_one_based_entries(keys):
+    key = keys["u05-e10"]
+    assert resolve(key, "M").value == key.results["M"]
+    assert resolve(key, "M.1.2").value == key.results["M"][0, 1]
+    assert resolve(key, "tau.3").value == key.results["tau"][2]
+    assert resolve(key, "M.0.1") is None and resolve(key, "tau.4") is None and resolve(key, "M.1") is None
+    cone = keys["u05-e09"]
+    assert resolve(cone, "inertia.1.3.3").value == cone.results["inertia"]["1"][2, 2]
+    assert resolve(cone, "numeric.inertia.1.1.1").quantity == "inertia"
+
+
+# --------------------------------------------------------------------------- hostile answers
+
+SENTINEL = Path("/tmp/robodyn-check-pwned")
+
+
+@pytest.mark.parametrize("text", [
+    f"__import__('os').system('touch {SENTINEL}')",
+    f'__import__("os").system("touch {SENTINEL}")',
+    "().__class__.__bases__[0].__subclasses__()",
+    "m1.__class__.__mro__",
+    "lambda: 1",
+    "(lambda x: x)(m1)",
+    "9**9**9**9",
+    "9^9^9^9",
+    "m1" + " + m1" * 25_000,           # 100 000 characters
+    "(" * 5000 + "m1" + ")" * 5000,    # 5 000 nested parentheses
+    "open('/etc/passwd').read()",
+    "eval('1')",
+    "",
+])
+def test_hostile_answers_are_invalid_and_never_executed(keys, text):
+    if SENTINEL.exists():
+        SENTINEL.unlink()
+    result = grade(keys, "u05-e10", "tau.1", text)
+    assert result.verdict == "invalid", (text[:40], result.diagnoses)
+    assert result.score == 0
+    assert not SENTINEL.exists()
+
+
+def test_an_absurdly_large_but_readable_answer_is_just_wrong(keys):
+    # exp(exp(exp(exp(100)))) overflows every float: no point agrees with the key
+    result = grade(keys, "u05-e10", "tau.1", "exp(exp(exp(exp(100))))")
+    assert result.verdict == "incorrect" and result.score == 0
+
+
+def test_parse_errors_point_at_the_position(keys):
+    result = grade(keys, "u05-e10", "tau.1", "m1*d1_ddot + m3g")
+    diagnosis = result.diagnoses[0]
+    assert result.verdict == "invalid" and diagnosis.kind == "parse_error"
+    assert "m3g" in diagnosis.data["message"]
+    assert diagnosis.data["position"] == 14        # 1-based, where m3g starts
+
+
+def test_an_answer_over_its_time_limit_is_invalid_not_a_hang(keys):
+    slow = "(" + " + ".join(f"m{i % 3 + 1}*sin(theta2)^{i % 7 + 1}" for i in range(300)) + ")^2"
+    result = grade(keys, "u05-e10", "tau.1", slow, Settings(answer_seconds=0.01))
+    assert result.verdict == "invalid"
+    assert result.diagnoses[0].kind == "timeout"
+
+
+def test_time_limit_interrupts_a_busy_block_and_nests():
+    with time_limit(5) as outer:
+        with time_limit(0.05) as inner:
+            while True:
+                pass
+        assert inner.expired
+    assert not outer.expired
+    # an outer limit that expires inside an inner one belongs to the outer one
+    with time_limit(0.05) as outer:
+        with time_limit(10) as inner:
+            while True:
+                pass
+    assert outer.expired and not inner.expired
+
+
+def test_keys_pickle_for_the_worker_processes(keys):
+    import pickle
+    copy = pickle.loads(pickle.dumps(keys))
+    assert copy["u05-e10"].results["M"] == keys["u05-e10"].results["M"]

@@ -1,0 +1,105 @@
+"""``robodyn export`` end to end with typer's CliRunner."""
+
+from __future__ import annotations
+
+import importlib.util
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+import typer
+from typer.testing import CliRunner
+
+from oracles.pinocchio_dh import DHLink, DHRobot, gravity_vector, inverse_dynamics
+from robodyn.cli.export_command import register
+
+EXERCISES = Path(__file__).resolve().parents[2] / "exercises"
+STANFORD = EXERCISES / "robots" / "stanford.yaml"
+E10 = EXERCISES / "unidad05" / "u05-e10.yaml"
+
+# rtb.models.DH.Stanford() (standard DH, joint 3 prismatic), rigid body only.
+STANFORD_ORACLE = DHRobot("standard", (
+    DHLink("revolute", -np.pi / 2, 0, 0.412, 0, 9.29, (0, 0.0175, -0.1105), np.diag([0.276, 0.255, 0.071])),
+    DHLink("revolute", np.pi / 2, 0, 0.154, 0, 5.01, (0, -1.054, 0), np.diag([0.108, 0.018, 0.100])),
+    DHLink("prismatic", 0, 0.0203, 0, -np.pi / 2, 4.25, (0, 0, -6.447), np.diag([2.51, 2.51, 0.006])),
+    DHLink("revolute", -np.pi / 2, 0, 0, 0, 1.08, (0, 0.092, -0.054), np.diag([0.002, 0.001, 0.001])),
+    DHLink("revolute", np.pi / 2, 0, 0, 0, 0.63, (0, 0.566, 0.003), np.diag([0.003, 0.0004, 0])),
+    DHLink("revolute", 0, 0, 0, 0, 0.51, (0, 0, 1.554), np.diag([0.013, 0.013, 0.0003])),
+), gravity=(0, 0, -9.81))
+
+
+@pytest.fixture()
+def app() -> typer.Typer:
+    app = typer.Typer()
+    register(app)
+
+    @app.command()
+    def other() -> None:   # a second command keeps typer from collapsing to a single one
+        pass
+
+    return app
+
+
+def test_python_export_writes_a_module_that_matches_pinocchio(app, tmp_path):
+    out = tmp_path / "stanford.py"
+    result = CliRunner().invoke(app, ["export", str(STANFORD), "--lang", "python", "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    spec = importlib.util.spec_from_file_location("stanford", out)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    q = np.array([0.3, -0.7, 0.6, 1.1, -0.4, 0.8])
+    qd = np.array([0.5, -0.2, 0.1, 0.9, 0.3, -0.6])
+    qdd = np.array([-0.3, 0.4, 0.2, -0.1, 0.7, 0.2])
+    np.testing.assert_allclose(module.tau(q, qd, qdd), inverse_dynamics(STANFORD_ORACLE, q, qd, qdd),
+                               atol=1e-9)
+    np.testing.assert_allclose(module.G(q), gravity_vector(STANFORD_ORACLE, q), atol=1e-9)
+
+
+def test_python_export_without_output_prints_the_module(app):
+    result = CliRunner().invoke(app, ["export", str(E10), "--lang", "python"])
+    assert result.exit_code == 0
+    assert "def tau(q, qd, qdd, *," in result.output and "def M(q, *," in result.output
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="needs gcc")
+def test_c_export_writes_source_and_header_with_the_prefix(app, tmp_path):
+    out = tmp_path / "arm.c"
+    result = CliRunner().invoke(app, ["export", str(STANFORD), "--lang", "c", "-o", str(out),
+                                      "--prefix", "arm_"])
+    assert result.exit_code == 0, result.output
+    header = (tmp_path / "arm.h").read_text()
+    assert "void arm_M(const double *q, double *M);" in header
+    assert '#include "arm.h"' in out.read_text()
+
+
+def test_c_export_to_stdout_is_one_self_contained_file(app):
+    result = CliRunner().invoke(app, ["export", str(E10), "--lang", "c"])
+    assert result.exit_code == 0
+    assert '#include "' not in result.output
+    assert "void robodyn_G(const double *q, double *G, const double params[]);" in result.output
+
+
+def test_octave_export_needs_a_folder_and_writes_four_function_files(app, tmp_path):
+    result = CliRunner().invoke(app, ["export", str(E10), "--lang", "octave"])
+    assert result.exit_code == 2 and "-o" in result.output
+    folder = tmp_path / "octave"
+    result = CliRunner().invoke(app, ["export", str(E10), "--lang", "octave", "-o", str(folder)])
+    assert result.exit_code == 0
+    assert sorted(p.name for p in folder.iterdir()) == ["robodyn_C.m", "robodyn_G.m",
+                                                        "robodyn_M.m", "robodyn_tau.m"]
+
+
+def test_export_refuses_to_overwrite_the_exercise_file(app, tmp_path):
+    copy = tmp_path / "e10.yaml"
+    copy.write_text(E10.read_text(encoding="utf-8"), encoding="utf-8")
+    before = copy.read_text(encoding="utf-8")
+    result = CliRunner().invoke(app, ["export", str(copy), "--lang", "python", "-o", str(copy)])
+    assert result.exit_code == 2 and "overwrite" in result.output
+    assert copy.read_text(encoding="utf-8") == before
+
+
+def test_export_of_a_body_exercise_is_a_clear_error(app):
+    result = CliRunner().invoke(app, ["export", str(EXERCISES / "unidad05" / "u05-e09.yaml")])
+    assert result.exit_code == 2
+    assert "only robot exercises" in result.output
