@@ -7,6 +7,7 @@ one located message on stderr and exit code 2 (see :mod:`robodyn.cli.common`).
 from __future__ import annotations
 
 import json
+import signal
 from enum import Enum
 from pathlib import Path
 from typing import Annotated, List
@@ -85,5 +86,13 @@ check_command.register(app)
 export_command.register(app)
 
 
+def _exit_on_termination(signum, frame) -> None:  # noqa: ARG001 - signal handler signature
+    # SystemExit unwinds through every ``finally``: temporary files are removed on the way out
+    raise SystemExit(128 + signum)
+
+
 def main() -> None:  # console-script entry point
+    for name in ("SIGTERM", "SIGHUP"):
+        if hasattr(signal, name):
+            signal.signal(getattr(signal, name), _exit_on_termination)
     app()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from robodyn.solvers.exercise.model import BodyProblem, ConceptProblem, Exercise, RobotProblem
 from robodyn.solvers.steps import Solution, Step
+from robodyn.solvers.time_limit import stage
 
 __all__ = ["solve", "solve_concept"]
 
@@ -18,6 +19,11 @@ def solve_concept(exercise: Exercise) -> Solution:
 def solve(exercise: Exercise, *, form: str = "auto") -> Solution:
     """Solve any exercise; the solver is chosen by the problem's type. ``form`` (robots):
     ``auto``, ``readable`` or ``cse`` (see :func:`robodyn.solvers.robots.solver.solve_robot`)."""
+    with stage(f"solving {exercise.id}"):
+        return _dispatch(exercise, form)
+
+
+def _dispatch(exercise: Exercise, form: str) -> Solution:
     if isinstance(exercise.problem, ConceptProblem):
         return solve_concept(exercise)
     if isinstance(exercise.problem, BodyProblem):
