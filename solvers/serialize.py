@@ -2,19 +2,29 @@
 
 Expressions become strings in sympy syntax (``sympy.sympify``-able with the exercise's
 names), matrices nested lists (a column vector a flat list), frames dicts, booleans stay
-booleans. Numeric results are JSON numbers.
+booleans. Numeric results are JSON numbers, always finite: a numeric result that overflows
+a double (or is not a number) is an :class:`ExerciseError` naming the exercise file and the
+result, never ``Infinity`` or ``NaN`` in the output.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import sympy as sp
 
+from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise.model import RobotProblem, Text
 from robodyn.solvers.steps import Solution
 
 __all__ = ["solution_to_data", "expression_text"]
+
+
+class _NotFinite(Exception):
+    def __init__(self, path: tuple):
+        super().__init__(path)
+        self.path = path
 
 
 def expression_text(expr: sp.Basic) -> str:
@@ -22,25 +32,42 @@ def expression_text(expr: sp.Basic) -> str:
     return sp.sstr(expr, order="none")
 
 
-def _value(value: Any, numeric: bool) -> Any:
+def _value(value: Any, numeric: bool, path: tuple) -> Any:
     if isinstance(value, bool):
         return value
     if isinstance(value, dict) or hasattr(value, "items"):
-        return {str(k): _value(v, numeric) for k, v in value.items()}
+        return {str(k): _value(v, numeric, path + (str(k),)) for k, v in value.items()}
     if isinstance(value, Text):
         return {"es": value.es, "en": value.en}
     if isinstance(value, sp.MatrixBase):
         if value.shape[1] == 1:
-            return [_value(v, numeric) for v in value]
-        return [[_value(v, numeric) for v in value.row(i)] for i in range(value.rows)]
+            return [_value(v, numeric, path + (i,)) for i, v in enumerate(value)]
+        return [[_value(v, numeric, path + (i, j)) for j, v in enumerate(value.row(i))]
+                for i in range(value.rows)]
     if isinstance(value, (list, tuple)):
-        return [_value(v, numeric) for v in value]
+        return [_value(v, numeric, path + (i,)) for i, v in enumerate(value)]
     if numeric and isinstance(value, sp.Basic) and value.is_number:
         number = complex(value.evalf(15)) if not value.is_real else float(value.evalf(15))
-        return number
+        return _finite(number, path)
     if isinstance(value, sp.Basic):
         return expression_text(value)
+    if isinstance(value, (float, complex)):
+        return _finite(value, path)
     return value
+
+
+def _finite(number: float | complex, path: tuple) -> float | complex:
+    parts = (number.real, number.imag) if isinstance(number, complex) else (number,)
+    if not all(math.isfinite(part) for part in parts):
+        raise _NotFinite(path)
+    return number
+
+
+def _where(path: tuple) -> str:
+    text = ""
+    for part in path:
+        text += f"[{part + 1}]" if isinstance(part, int) else ("." if text else "") + part
+    return text
 
 
 def solution_to_data(solution: Solution) -> dict[str, Any]:
@@ -52,6 +79,11 @@ def solution_to_data(solution: Solution) -> dict[str, Any]:
             {"q": link.q.name, "qd": link.qd.name, "qdd": link.qdd.name, "type": link.joint}
             for link in exercise.problem.robot.links
         ]
-    data["results"] = _value(dict(solution.results), numeric=False)
-    data["numeric"] = _value(dict(solution.numeric), numeric=True)
+    try:
+        data["results"] = _value(dict(solution.results), False, ("results",))
+        data["numeric"] = _value(dict(solution.numeric), True, ("numeric",))
+    except _NotFinite as error:
+        raise ExerciseError("values", f"the numeric result {_where(error.path)} is not finite "
+                                      "(it overflows a double)", file=str(exercise.source) if exercise.source else None,
+                            hint="use smaller values, or units that keep the numbers moderate") from None
     return data

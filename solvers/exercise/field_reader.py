@@ -2,16 +2,18 @@
 
 A :class:`FieldReader` wraps the data and line table of one file and reads fields by key
 path, raising :class:`ExerciseError` with the file, line and dotted key of the offending
-field. Expressions are read with robodyn's own parser (never ``sympify``).
+field. Expressions are read with robodyn's own parser (never ``sympify``); every number in
+them is finite and at most 1e40 in magnitude (:data:`~robodyn.solvers.expressions.numbers.MAX_MAGNITUDE`).
 """
 
 from __future__ import annotations
 
-from typing import Any, Callable, Iterable, Mapping
+from typing import Any, Callable, Iterable
 
 import sympy as sp
 
 from robodyn.solvers.errors import ExerciseError, ExpressionError
+from robodyn.solvers.expressions.numbers import out_of_range
 from robodyn.solvers.expressions.parser import parse_expression
 from robodyn.solvers.exercise.yaml_source import Lines, _dotted
 
@@ -145,10 +147,16 @@ class FieldReader:
             raise self.error(path, f"expected a formula or a number, got {_kind(value)}")
         text = repr(value) if isinstance(value, float) else str(value)
         try:
-            return parse_expression(text, new_symbol=self.symbol)
+            expr = parse_expression(text, new_symbol=self.symbol)
         except ExpressionError as error:
             raise self.error(path, f"cannot read {text!r}: {error}",
                              hint="formulas use + - * / ** ( ), names like m1, and sin cos tan sqrt exp pi") from None
+        number = out_of_range(expr)
+        if number is not None:
+            shown = sp.sstr(number) if len(sp.sstr(number)) < 20 else f"{sp.Float(number, 3)}"
+            raise self.error(path, f"the number {shown} in {text[:40]!r} is out of range",
+                             hint="numbers are finite and at most 1e40 in magnitude; write it in SI units")
+        return expr
 
 
 def _kind(value: Any) -> str:

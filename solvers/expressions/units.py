@@ -17,9 +17,10 @@ import sympy
 from sympy import Rational
 
 from robodyn.solvers.errors import ExpressionError
+from robodyn.solvers.expressions.numbers import MAX_MAGNITUDE
 
 __all__ = ["parse_unit", "parse_quantity", "convert", "unit_factor", "DIMENSIONS",
-           "unit_of", "SI_UNITS"]
+           "unit_of", "MAX_UNIT_EXPONENT"]
 
 # factor to SI, and dimension (mass exponent, length exponent)
 _BASE_UNITS: dict[str, tuple[Rational, tuple[int, int]]] = {
@@ -42,7 +43,8 @@ DIMENSIONS: dict[str, tuple[int, int]] = {
     "mass": (1, 0), "length": (0, 1), "density": (1, -3), "inertia": (1, 2),
     "area": (0, 2), "volume": (0, 3), "dimensionless": (0, 0),
 }
-SI_UNITS = {"mass": "kg", "length": "m"}
+#: the largest power of a base unit (m^3 for a density; 9 leaves room for unusual ones)
+MAX_UNIT_EXPONENT = 9
 
 _TOKEN = re.compile(r"\s*([A-Za-z]+)\s*(?:(?:\^|\*\*)\s*(-?\d+)|([²³]))?\s*")
 _SUPERSCRIPTS = {"²": 2, "³": 3}
@@ -63,6 +65,9 @@ def parse_unit(text: str) -> tuple[Rational, tuple[int, int]]:
         if name not in _BASE_UNITS:
             known = ", ".join(_BASE_UNITS)
             raise ExpressionError(f"unknown unit {name!r} (known: {known})", text, match.start(1))
+        if power and len(power.lstrip("-")) > 2 or power and abs(int(power)) > MAX_UNIT_EXPONENT:
+            raise ExpressionError(f"the power {power} of {name} is larger than {MAX_UNIT_EXPONENT}",
+                                  text, match.start(2))
         exponent = int(power) if power else _SUPERSCRIPTS.get(superscript, 1)
         base_factor, (dm, dl) = _BASE_UNITS[name]
         factor *= base_factor ** (sign * exponent)
@@ -82,16 +87,32 @@ def parse_unit(text: str) -> tuple[Rational, tuple[int, int]]:
 
 
 def parse_quantity(text: str) -> tuple[Rational, str, Rational]:
-    """Split ``"100 mm"`` into (value, unit, SI value); the number is read exactly."""
-    match = re.fullmatch(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*", text)
+    """Split ``"100 mm"`` into (value, unit, SI value); the number is read exactly.
+
+    The number and its SI value are at most ``MAX_MAGNITUDE`` (1e40) in magnitude.
+
+    >>> parse_quantity("1e80 km")
+    Traceback (most recent call last):
+        ...
+    robodyn.solvers.errors.ExpressionError: 1e80 km is larger than 1e40 (in SI units) in magnitude at position 1
+    """
+    match = re.fullmatch(r"\s*([-+]?(?:\d+\.?\d*|\.\d+))(?:[eE]([-+]?\d+))?\s*(.*?)\s*", text)
     if not match:
         raise ExpressionError(f"expected a number and a unit, e.g. '100 mm', got {text!r}", text, 0)
-    value = Rational(match.group(1))
-    unit = match.group(2)
-    if not unit:
-        return value, "", value
-    factor, _ = parse_unit(unit)
-    return value, unit, value * factor
+    mantissa, exponent, unit = match.groups()
+    too_large = ExpressionError(f"{text.strip()} is larger than 1e40 (in SI units) in magnitude",
+                                text, 0)
+    if len(mantissa) > 60:
+        raise ExpressionError(f"{text.strip()} has too many digits", text, 0)
+    if exponent is not None and len(exponent.lstrip("+-")) > 3:
+        if exponent.startswith("-"):
+            raise ExpressionError(f"{text.strip()} has too many digits", text, 0)
+        raise too_large
+    value = Rational(mantissa) * Rational(10) ** int(exponent or 0)
+    si = value * parse_unit(unit)[0] if unit else value
+    if abs(value) > MAX_MAGNITUDE or abs(si) > MAX_MAGNITUDE:
+        raise too_large
+    return value, unit, si
 
 
 def unit_factor(kind: str, units: dict[str, str]) -> Rational:
