@@ -5,17 +5,24 @@ whose ``results`` hold ``mass``, ``center_of_mass`` (shape frame), ``inertia_com
 ``inertia`` ({frame: tensor}) as asked by ``want`` (plus ``center_of_mass_in`` {frame: p_C^F}),
 and whose steps show the integrals, the parallel-axis theorem and its inverse check.
 
+One function per section, in the order of the solution: :func:`_mass_steps`,
+:func:`_center_of_mass_steps`, :func:`_tensor_steps`, :func:`_frame_steps` (Steiner, from
+:mod:`steiner`), :func:`_numeric_steps`. :class:`Sections` says which of them ``want`` asks
+for; the integrals themselves are always computed (every later result needs them).
+
 The mass symbol, when given, is what the symbolic results are written with: a uniform body
 gets rho = m / V; a density field k f(x) with one free scale k gets k = m / ∫ f dV.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import sympy as sp
 
 from robodyn.solvers.bodies import integrals as bodies
 from robodyn.solvers.unevaluated import plus, times
-from robodyn.solvers.bodies.steiner import com_in_frame, steiner_term, tensor_at_com, tensor_in_frame
+from robodyn.solvers.bodies.steiner import com_in_frame, tensor_at_com, tensor_in_frame
 from robodyn.solvers.exercise.model import BodyProblem, Exercise
 from robodyn.solvers.steps import Step, Solution, section
 from robodyn.solvers.expressions.units import unit_factor, unit_of
@@ -25,46 +32,92 @@ __all__ = ["solve_body"]
 _AXES = "xyz"
 
 
+@dataclass(frozen=True)
+class Sections:
+    """Which sections of the solution to build, from the exercise's ``want``.
+
+    The mass section is always there (every other result is written with it)."""
+
+    center_of_mass: bool
+    tensor: bool
+    frames: bool
+
+    @classmethod
+    def of(cls, want) -> "Sections":
+        want = set(want)
+        return cls(center_of_mass=bool(want & {"center_of_mass", "inertia_com", "inertia"}),
+                   tensor=bool(want & {"inertia_com", "inertia"}), frames="inertia" in want)
+
+
 def solve_body(exercise: Exercise) -> Solution:
+    """Mass -> centre of mass -> tensor at the centre -> frames (Steiner) -> numbers."""
     problem: BodyProblem = exercise.problem  # type: ignore[assignment]
     body = problem.body
     want = set(problem.want)
-    steps: list[Step] = []
+    sections = Sections.of(want)
     region = bodies.region_of(body)
 
     density, mass_scale = _density(body)
     integrals = bodies.integrate_body(body, density)
     in_mass = _mass_substitution(body, integrals.mass, mass_scale)
     mass_symbolic = body.mass if body.mass is not None else integrals.mass
+    tensor_com = sp.ImmutableMatrix(integrals.inertia_com.applyfunc(
+        lambda expr: sp.factor(expr.subs(in_mass)) if in_mass else expr))
 
-    def written(expr):
-        return sp.factor(expr.subs(in_mass)) if in_mass else expr
+    steps = _mass_steps(region, density, integrals, in_mass)
+    if sections.center_of_mass:
+        steps += _center_of_mass_steps(region, density, integrals, mass_symbolic)
+    if sections.tensor:
+        steps += _tensor_steps(region, density, integrals, tensor_com, in_mass)
 
-    steps.append(section("body.mass"))
-    steps.append(Step(f"body.volume_element.{region.coordinates}",
-                      data={"coordinates": region.coordinates}))
-    steps.append(Step("body.mass.integral", labels={"density": density},
-                      forms=_integral_forms(region, density, integrals.mass)))
+    results: dict = {}
+    if "mass" in want:
+        results["mass"] = integrals.mass if body.density is not None else mass_symbolic
+    if "center_of_mass" in want:
+        results["center_of_mass"] = integrals.center
+    if "inertia_com" in want:
+        results["inertia_com"] = tensor_com
+    if sections.frames and problem.frames:
+        frame_steps, frame_tensors, frame_coms = _frame_steps(problem.frames, integrals.center,
+                                                              tensor_com, mass_symbolic)
+        steps += frame_steps
+        results["inertia"] = frame_tensors
+        results["center_of_mass_in"] = frame_coms
+
+    numeric = _numeric(problem, results, integrals.mass, mass_symbolic)
+    steps += _numeric_steps(problem, numeric)
+    return Solution(exercise=exercise, results=results, steps=tuple(steps), numeric=numeric)
+
+
+def _mass_steps(region, density, integrals, in_mass: dict) -> list[Step]:
+    """The volume element, the mass integral and, with a mass symbol, the density it fixes."""
+    steps = [section("body.mass"),
+             Step(f"body.volume_element.{region.coordinates}", data={"coordinates": region.coordinates}),
+             Step("body.mass.integral", labels={"density": density},
+                  forms=_integral_forms(region, density, integrals.mass))]
     if in_mass:
         scale, value = next(iter(in_mass.items()))
         steps.append(Step("body.density.from_mass", labels={"scale": scale}, forms=(value,)))
+    return steps
 
-    show_com = bool(want & {"center_of_mass", "inertia_com", "inertia"})
-    show_tensor = bool(want & {"inertia_com", "inertia"})
-    if show_com:
-        steps.append(section("body.center_of_mass"))
-    for k, axis in enumerate(_AXES if show_com else ()):
+
+def _center_of_mass_steps(region, density, integrals, mass_symbolic) -> list[Step]:
+    """One integral per axis, divided by the mass, then the vector."""
+    steps = [section("body.center_of_mass")]
+    for k, axis in enumerate(_AXES):
         integrand = bodies.position(region)[k] * density
         forms = tuple(sp.Mul(1 / mass_symbolic, f, evaluate=False) if isinstance(f, sp.Integral) else f
                       for f in _integral_forms(region, integrand, integrals.center[k]))
         steps.append(Step("body.com.integral", labels={"axis": axis}, forms=forms))
-    if show_com:
-        steps.append(Step("body.com.result", forms=(integrals.center,)))
-        if show_tensor:
-            steps.append(section("body.inertia_com"))
+    steps.append(Step("body.com.result", forms=(integrals.center,)))
+    return steps
+
+
+def _tensor_steps(region, density, integrals, tensor_com, in_mass: dict) -> list[Step]:
+    """The six independent entries of the tensor at the centre of mass, then the tensor."""
+    steps = [section("body.inertia_com")]
     relative = bodies.position(region) - integrals.center
-    tensor_com = sp.ImmutableMatrix(integrals.inertia_com.applyfunc(written))
-    for entry, (i, j) in (bodies.INERTIA_ENTRIES.items() if show_tensor else ()):
+    for entry, (i, j) in bodies.INERTIA_ENTRIES.items():
         integrand = bodies.inertia_integrand(relative, entry) * density
         forms = _integral_forms(region, integrand, integrals.inertia_com[i, j])
         if in_mass:
@@ -73,64 +126,55 @@ def solve_body(exercise: Exercise) -> Solution:
         kind = "moment" if i == j else "product"
         steps.append(Step(f"body.inertia.integral.{kind}", labels={"entry": entry, "a": a, "b": b},
                           forms=forms))
-    if show_tensor:
-        steps.append(Step("body.inertia_com.result", forms=(tensor_com,)))
+    steps.append(Step("body.inertia_com.result", forms=(tensor_com,)))
+    return steps
 
-    results: dict = {}
-    mass_result = integrals.mass if body.density is not None else mass_symbolic
-    if "mass" in want:
-        results["mass"] = mass_result
-    if "center_of_mass" in want:
-        results["center_of_mass"] = integrals.center
-    if "inertia_com" in want:
-        results["inertia_com"] = tensor_com
 
-    frame_tensors, frame_coms = {}, {}
-    frames = problem.frames if "inertia" in want else ()
-    if frames:
-        steps.append(section("body.frames"))
+def _frame_steps(frames, center, tensor_com, mass) -> tuple[list[Step], dict, dict]:
+    """Per frame: p_C^F (when given by its origin), Steiner, and the inverse check."""
+    steps = [section("body.frames")]
+    tensors, coms = {}, {}
     for frame in frames:
         labels = {"frame": frame.name}
         if frame.p_com is not None:
             p = sp.ImmutableMatrix(frame.p_com)
         else:
-            p = com_in_frame(integrals.center, frame.R, frame.origin)
+            p = com_in_frame(center, frame.R, frame.origin)
             steps.append(Step("body.frame.com", labels=labels,
-                              forms=(times(frame.R, plus(integrals.center, times(-1, frame.origin))), p)))
-        tensor = tensor_in_frame(tensor_com, mass_symbolic, frame.R, p)
-        frame_tensors[frame.name], frame_coms[frame.name] = tensor, p
+                              forms=(times(frame.R, plus(center, times(-1, frame.origin))), p)))
+        tensor = tensor_in_frame(tensor_com, mass, frame.R, p)
+        tensors[frame.name], coms[frame.name] = tensor, p
         steps.append(Step("body.frame.steiner", labels=labels,
-                          forms=(_steiner_display(tensor_com, mass_symbolic, frame.R, p), tensor)))
+                          forms=(_steiner_display(tensor_com, mass, frame.R, p), tensor)))
         # the reverse check, as the source does "en sentido inverso"
         p_back = sp.ImmutableMatrix(-frame.R.T * p)
-        back = tensor_at_com(tensor, mass_symbolic, frame.R, p)
+        back = tensor_at_com(tensor, mass, frame.R, p)
         display = plus(times(frame.R.T, tensor, frame.R),
-                       times(-mass_symbolic, plus(times((p_back.T * p_back)[0, 0], sp.eye(3)),
-                                                  times(-1, p_back, p_back.T))))
+                       times(-mass, plus(times((p_back.T * p_back)[0, 0], sp.eye(3)),
+                                         times(-1, p_back, p_back.T))))
         steps.append(Step("body.frame.inverse", labels=labels, forms=(display, back),
                           data={"p_back": p_back, "agrees": sp.simplify(back - tensor_com) == sp.zeros(3)}))
-    if "inertia" in want and frame_tensors:
-        results["inertia"] = frame_tensors
-    if frame_coms:
-        results["center_of_mass_in"] = frame_coms
+    return steps, tensors, coms
 
-    numeric = _numeric(problem, results, integrals.mass, mass_symbolic)
-    if numeric:
-        steps.append(section("body.numeric"))
-        steps.append(Step("body.numeric.values", data={"values": dict(problem.values)}))
-        for key, value in numeric.items():
-            if key == "inertia":
-                for name, tensor in value.items():
-                    steps.append(Step("body.numeric.inertia", labels={"frame": name}, forms=(tensor,),
-                                      data={"unit": unit_of("inertia", dict(problem.units))}))
-            else:
-                kind = {"mass": "mass", "center_of_mass": "length", "inertia_com": "inertia",
-                        "center_of_mass_in": "length"}[key]
-                if key == "center_of_mass_in":
-                    continue
-                steps.append(Step(f"body.numeric.{key}", forms=(value,),
-                                  data={"unit": unit_of(kind, dict(problem.units))}))
-    return Solution(exercise=exercise, results=results, steps=tuple(steps), numeric=numeric)
+
+_NUMERIC_KINDS = {"mass": "mass", "center_of_mass": "length", "inertia_com": "inertia"}
+
+
+def _numeric_steps(problem: BodyProblem, numeric: dict) -> list[Step]:
+    """The values used, then each numeric result in the exercise's units; none without values."""
+    if not numeric:
+        return []
+    units = dict(problem.units)
+    steps = [section("body.numeric"), Step("body.numeric.values", data={"values": dict(problem.values)})]
+    for key, value in numeric.items():
+        if key == "inertia":
+            for name, tensor in value.items():
+                steps.append(Step("body.numeric.inertia", labels={"frame": name}, forms=(tensor,),
+                                  data={"unit": unit_of("inertia", units)}))
+        else:
+            steps.append(Step(f"body.numeric.{key}", forms=(value,),
+                              data={"unit": unit_of(_NUMERIC_KINDS[key], units)}))
+    return steps
 
 
 def _density(body) -> tuple[sp.Expr, sp.Symbol | None]:
@@ -184,7 +228,7 @@ def _numeric(problem: BodyProblem, results: dict, mass_integral: sp.Expr, mass_s
         return sp.Float(sp.N(value / unit_factor(kind, units), 15), 15)
 
     numeric: dict = {}
-    for key, kind in (("mass", "mass"), ("center_of_mass", "length"), ("inertia_com", "inertia")):
+    for key, kind in _NUMERIC_KINDS.items():
         if key in results:
             value = results[key]
             converted = value.applyfunc(lambda e: number(e, kind)) if isinstance(value, sp.MatrixBase) \

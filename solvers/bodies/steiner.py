@@ -1,4 +1,5 @@
-"""Inertia tensors in other frames: rotation and the parallel-axis (Steiner) theorem.
+"""The body's frame changes (Steiner): its inertia tensor in other frames, by rotation and
+the parallel-axis (Steiner) theorem, and back to the centre of mass.
 
 With R = R_C^F (shape axes -> frame F's axes) and p = p_C^F (the centre of mass seen from F)::
 
