@@ -134,7 +134,6 @@ class BodyIntegrals:
     """The results of integrating a body with its density field ``density``."""
 
     region: Region
-    density: sp.Expr
     mass: sp.Expr                    # ∫ rho dV
     center: sp.ImmutableMatrix       # p_C in shape coordinates
     inertia_com: sp.ImmutableMatrix  # I^C, axes of the shape
@@ -152,5 +151,5 @@ def integrate_body(body: Body, density: sp.Expr) -> BodyIntegrals:
     for entry, (i, j) in INERTIA_ENTRIES.items():
         value = integrate_over(region, inertia_integrand(relative, entry) * density)
         tensor[i, j] = tensor[j, i] = value
-    return BodyIntegrals(region=region, density=density, mass=mass, center=center,
+    return BodyIntegrals(region=region, mass=mass, center=center,
                          inertia_com=sp.ImmutableMatrix(tensor))

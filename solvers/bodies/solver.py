@@ -55,10 +55,10 @@ def solve_body(exercise: Exercise) -> Solution:
     body = problem.body
     want = set(problem.want)
     sections = Sections.of(want)
-    region = bodies.region_of(body)
 
     density, mass_scale = _density(body)
     integrals = bodies.integrate_body(body, density)
+    region = integrals.region
     in_mass = _mass_substitution(body, integrals.mass, mass_scale)
     mass_symbolic = body.mass if body.mass is not None else integrals.mass
     tensor_com = sp.ImmutableMatrix(integrals.inertia_com.applyfunc(
