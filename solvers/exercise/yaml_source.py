@@ -301,8 +301,9 @@ def _scalar(loader: yaml.SafeLoader, node: yaml.Node, path: tuple, name: str) ->
         value = loader.construct_object(node, deep=True)
     except yaml.YAMLError:
         raise
-    except (ValueError, TypeError, OverflowError, ArithmeticError) as error:
-        raise ExerciseError(_dotted(path) or None, f"cannot read the value {node.value!r} ({error})",
+    except Exception as error:  # PyYAML's constructors raise ValueError, IndexError...
+        detail = f" ({error})" if str(error) else ""
+        raise ExerciseError(_dotted(path) or None, f"cannot read the value {node.value!r}{detail}",
                             file=name, line=line, hint="quote it to make it a text") from None
     if isinstance(value, float) and not math.isfinite(value):
         raise ExerciseError(_dotted(path) or None, f"the number {node.value} is not finite",

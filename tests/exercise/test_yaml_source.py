@@ -114,6 +114,12 @@ def test_a_value_pyyaml_cannot_build_is_located():
     assert error.key == "when" and error.line == 2 and "cannot read the value '2020-13-45'" in error.message
 
 
+@pytest.mark.parametrize("text", ["a: !!float ''\n", "a: !!int x\n", "a: !!timestamp 2020-02-30\n"])
+def test_tagged_values_pyyaml_cannot_build_are_located(text):
+    error = refusal(text)
+    assert error.key == "a" and error.line == 1 and "cannot read the value" in error.message
+
+
 def test_collection_keys_and_duplicate_keys():
     assert "plain value" in refusal("? [a, b]\n: 1\n").message
     error = refusal("a: 1\nb: 2\na: 3\n")
