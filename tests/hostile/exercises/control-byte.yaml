@@ -1,0 +1,4 @@
+id: hostile
+kind: body
+statement: "hostile"
+title: "bell  here"

@@ -1,0 +1,8 @@
+id: hostile
+kind: body
+statement: "hostile"
+body:
+  shape: sphere
+  dimensions: {radius: R}
+  mass: m
+values: {R: .inf, m: 1}

@@ -1,0 +1,7 @@
+id: hostile
+kind: body
+statement: "hostile"
+body:
+  shape: sphere
+  dimensions: {radius: R}
+  mass: .nan

@@ -1,0 +1,6 @@
+id: hostile
+kind: body
+statement: "hostile"
+body: &loop
+  shape: cone
+  inner: *loop
