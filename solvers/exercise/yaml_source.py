@@ -118,11 +118,9 @@ def read_yaml(path: str | Path) -> tuple[Any, Lines]:
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as error:
-        start = error.start
-        line = raw[:start].count(b"\n") + 1
-        column = start - (raw.rfind(b"\n", 0, start) + 1) + 1
-        raise ExerciseError(None, f"byte 0x{raw[start]:02x} at column {column} is not UTF-8",
-                            file=name, line=line, hint="save the file as UTF-8") from None
+        line = raw[: error.start].count(b"\n") + 1
+        raise ExerciseError(None, f"byte 0x{raw[error.start]:02x} is not UTF-8", file=name,
+                            line=line, hint="save the file as UTF-8") from None
     return read_yaml_text(text, name)
 
 

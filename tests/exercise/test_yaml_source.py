@@ -200,9 +200,9 @@ def test_a_folder_and_a_missing_file(tmp_path):
         read_yaml(tmp_path / "missing.yaml")
 
 
-def test_non_utf8_names_line_and_column(tmp_path):
+def test_non_utf8_names_the_line(tmp_path):
     path = tmp_path / "latin1.yaml"
     path.write_bytes(b"id: x\nstatement: caf\xe9\n")
     with pytest.raises(ExerciseError) as info:
         read_yaml(path)
-    assert info.value.line == 2 and "byte 0xe9 at column 15 is not UTF-8" in info.value.message
+    assert info.value.line == 2 and "byte 0xe9 is not UTF-8" in info.value.message

@@ -102,9 +102,9 @@ def test_a_number_beyond_a_double(robodyn, command):
                        says=f"{path}:8: values.m: 1e400 is larger than 1e40")
 
 
-def test_non_utf8_names_line_and_column(robodyn, command):
+def test_non_utf8_names_the_line(robodyn, command):
     path = HERE / "not-utf8.yaml"
-    assert_clean_error(run(robodyn, command, path), says=f"{path}:4: byte 0xf1 at column 14 is not UTF-8")
+    assert_clean_error(run(robodyn, command, path), says=f"{path}:4: byte 0xf1 is not UTF-8")
 
 
 def test_json_numbers_stay_finite_at_the_magnitude_limit(robodyn, tmp_path):
