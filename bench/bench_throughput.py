@@ -65,10 +65,11 @@ def main() -> None:
     parser.add_argument("--states", type=int, default=100_000)
     args = parser.parse_args()
     import pinocchio as pin
-    from test_codegen import PUMA   # the Robotics Toolbox table typed for the tests
+    from oracles.arms import PUMA   # the Robotics Toolbox table typed for the tests
     from oracles.pinocchio_dh import build_model, inverse_dynamics
-    from robodyn.solvers.export import codegen
-    from robodyn.solvers.robots.cse.model import fast_model
+    from robodyn.solvers.export.c import c_sources
+    from robodyn.solvers.export.python import python_module
+    from robodyn.solvers.robots.cse import fast_model
     from robodyn.solvers.exercise.loader import load_exercise
 
     problem = load_exercise(ROOT / "exercises" / "robots" / "puma560.yaml").problem
@@ -79,11 +80,11 @@ def main() -> None:
     rows = []
     with tempfile.TemporaryDirectory() as folder:
         folder = Path(folder)
-        (folder / "puma.py").write_text(codegen.python_module(model))
+        (folder / "puma.py").write_text(python_module(model))
         spec = importlib.util.spec_from_file_location("puma_bench", folder / "puma.py")
         puma = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(puma)
-        code, header = codegen.c_sources(model, "robot.h")
+        code, header = c_sources(model, "robot.h")
         (folder / "robot.c").write_text(code + DRIVER.replace('#include "robot.h"', ""))
         (folder / "robot.h").write_text(header)
         subprocess.run(["gcc", "-O2", "-std=c99", "-Wall", "-Werror", "-D_POSIX_C_SOURCE=199309L",

@@ -1,4 +1,8 @@
-"""``robodyn export FILE --target python|c|octave``: a robot exercise -> code for τ, M, C, G."""
+"""``robodyn export FILE --target python|c|octave``: a robot exercise -> code for τ, M, C, G.
+
+The languages are the registry :data:`robodyn.solvers.export.TARGETS`; :class:`Target`
+lists the same names for typer (importing the registry would load sympy at start-up).
+"""
 
 from __future__ import annotations
 
@@ -45,7 +49,7 @@ def _write(path: Path, text: str, protected: Path) -> None:
 
 
 def _model(file: Path):
-    from robodyn.solvers.robots.cse.model import fast_model
+    from robodyn.solvers.robots.cse import fast_model
     from robodyn.solvers.exercise.loader import load_exercise
     from robodyn.solvers.exercise.model import RobotProblem
 
@@ -66,30 +70,18 @@ def register(app: typer.Typer) -> None:
         output: Annotated[Optional[Path], typer.Option("--output", "-o", help="File to write (python, c) or folder (octave); stdout if absent (python, c).")] = None,
         prefix: Annotated[str, typer.Option("--prefix", help="Replaces 'robodyn_' in C and Octave function names.")] = "robodyn_",
     ) -> None:
-        from robodyn.solvers.export import codegen
+        from robodyn.solvers.export import TARGETS
 
-        if target is not Target.python and not (prefix.isidentifier() and prefix.isascii()):
+        language = TARGETS[target.value]
+        if language.prefixed and not (prefix.isidentifier() and prefix.isascii()):
             raise OutputError(f"--prefix '{prefix}' is not a valid C/Octave identifier start")
-        if target is Target.octave and output is None:
-            raise OutputError("--target octave writes one file per function: give a folder with -o")
+        if language.standalone is None and output is None:
+            raise OutputError(f"--target {language.name} writes one file per function: give a folder with -o")
         model = _model(file)
         source = file.name
-        if target is Target.python:
-            text = codegen.python_module(model, source)
-            if output is None:
-                typer.echo(text, nl=False)
-            else:
-                _write(output, text, file)
-        elif target is Target.c:
-            if output is None:
-                typer.echo(codegen.c_single_file(model, prefix, source), nl=False)
-                return
-            header = output.with_suffix(".h")
-            code, header_text = codegen.c_sources(model, header.name, prefix, source)
-            _write(header, header_text, file)
-            _write(output, code, file)
-        else:
-            for name, text in codegen.octave_files(model, prefix, source).items():
-                _write(output / name, text, file)
-        if output is not None:
-            typer.echo(f"wrote {output}", err=True)
+        if output is None:
+            typer.echo(language.standalone(model, prefix, source), nl=False)
+            return
+        for path, text in language.files(model, output, prefix, source).items():
+            _write(path, text, file)
+        typer.echo(f"wrote {output}", err=True)

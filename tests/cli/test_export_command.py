@@ -11,23 +11,13 @@ import pytest
 import typer
 from typer.testing import CliRunner
 
-from oracles.pinocchio_dh import DHLink, DHRobot, gravity_vector, inverse_dynamics
+from oracles.arms import STANFORD as STANFORD_ORACLE
+from oracles.pinocchio_dh import gravity_vector, inverse_dynamics
 from robodyn.cli.export_command import register
 
 EXERCISES = Path(__file__).resolve().parents[2] / "exercises"
 STANFORD = EXERCISES / "robots" / "stanford.yaml"
 E10 = EXERCISES / "unidad05" / "u05-e10.yaml"
-
-# rtb.models.DH.Stanford() (standard DH, joint 3 prismatic), rigid body only.
-STANFORD_ORACLE = DHRobot("standard", (
-    DHLink("revolute", -np.pi / 2, 0, 0.412, 0, 9.29, (0, 0.0175, -0.1105), np.diag([0.276, 0.255, 0.071])),
-    DHLink("revolute", np.pi / 2, 0, 0.154, 0, 5.01, (0, -1.054, 0), np.diag([0.108, 0.018, 0.100])),
-    DHLink("prismatic", 0, 0.0203, 0, -np.pi / 2, 4.25, (0, 0, -6.447), np.diag([2.51, 2.51, 0.006])),
-    DHLink("revolute", -np.pi / 2, 0, 0, 0, 1.08, (0, 0.092, -0.054), np.diag([0.002, 0.001, 0.001])),
-    DHLink("revolute", np.pi / 2, 0, 0, 0, 0.63, (0, 0.566, 0.003), np.diag([0.003, 0.0004, 0])),
-    DHLink("revolute", 0, 0, 0, 0, 0.51, (0, 0, 1.554), np.diag([0.013, 0.013, 0.0003])),
-), gravity=(0, 0, -9.81))
-
 
 @pytest.fixture()
 def app() -> typer.Typer:

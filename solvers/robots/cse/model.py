@@ -3,7 +3,7 @@
 In: a :class:`~robodyn.solvers.exercise.model.Robot` (modified or standard DH, revolute and prismatic
 joints, optional tool and tool wrench) and optional ``values`` {symbol: number}.
 Out: :class:`CSEModel` -- τ(q, q̇, q̈), M(q), C(q, q̇), G(q), each a :class:`CSEBlock` of
-small assignments plus outputs, for the exporter (:mod:`robodyn.solvers.export.codegen`).
+small assignments plus outputs, for the exporter (:mod:`robodyn.solvers.export`).
 
 How:
 - The recursion is the customized Newton-Euler of :mod:`robodyn.solvers.robots.cse.recursion`

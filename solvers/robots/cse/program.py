@@ -21,7 +21,7 @@ import sympy as sp
 from robodyn.solvers.expressions.numbers import as_sympy
 
 __all__ = ["Program", "CSEBlock", "Vec", "ZERO3", "add", "sub", "scale", "cross", "matvec",
-           "matTvec", "cross_z", "count_operations", "floated"]
+           "matTvec", "cross_z", "count_operations", "floated", "symbols_read"]
 
 Vec = tuple  # three sympy expressions
 ZERO3: Vec = (sp.S.Zero, sp.S.Zero, sp.S.Zero)
@@ -41,9 +41,27 @@ class CSEBlock:
             values[temp] = expr.xreplace(values)
         return self.outputs.xreplace(values)
 
+    def symbols_read(self) -> set[sp.Symbol]:
+        """Every symbol the assignments and outputs read (temporaries included)."""
+        return symbols_read(self.assignments, self.outputs)
+
     def operations(self) -> int:
         """Arithmetic operations of assignments + outputs, numbers as floats (sympy count_ops)."""
         return count_operations([e for _, e in self.assignments] + list(self.outputs))
+
+
+def symbols_read(assignments: Iterable[tuple[sp.Symbol, sp.Expr]],
+                 outputs: sp.MatrixBase) -> set[sp.Symbol]:
+    """The symbols that the right-hand sides of ``assignments`` and ``outputs`` read.
+
+    >>> a, b, t = sp.symbols('a b t')
+    >>> sorted(symbols_read([(t, a + 1)], sp.Matrix([t * b])), key=str)
+    [a, b, t]
+    """
+    read: set[sp.Symbol] = set()
+    for _, expr in assignments:
+        read |= expr.free_symbols
+    return read | outputs.free_symbols
 
 
 def _is_trivial(expr: sp.Expr) -> bool:

@@ -1,0 +1,204 @@
+"""The Python backend: a NumPy-only module with tau(q, qd, qdd), M(q), C(q, qd), G(q).
+
+In: a :class:`~robodyn.solvers.robots.cse.model.CSEModel`. Out: the module's text
+(:func:`python_module`). Each public function takes one state (N,) or a batch (B, N),
+reshapes it to joint-first (N, count) arrays and runs a kernel -- the straight-line
+program, one NumPy operation per arithmetic operation -- over chunks of :data:`CHUNK`
+states. Free parameters are keyword arguments.
+"""
+
+from __future__ import annotations
+
+import keyword
+from pathlib import Path
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+
+from robodyn.solvers.errors import OutputError
+from robodyn.solvers.export.names import DOCS, QUANTITIES, Names, header_lines
+from robodyn.solvers.robots.cse.model import CSEModel
+
+__all__ = ["python_module", "CHUNK", "standalone", "files"]
+
+_RESERVED_PYTHON = {"numpy", "q", "qd", "qdd"}
+
+
+class _NumpyPrinter(NumPyPrinter):
+    """Elementwise NumPy (``numpy.sin`` ...), small integer powers as products."""
+
+    def _print_Pow(self, expr, rational=False):
+        base, exp = expr.base, expr.exp
+        if exp.is_Integer and 1 < exp <= 4:
+            factor = self.parenthesize(base, 60)
+            return "*".join([factor] * int(exp))
+        if exp == sp.S.Half:
+            return f"numpy.sqrt({self._print(base)})"
+        return super()._print_Pow(expr, rational)
+
+    def _print_Float(self, expr):
+        return repr(float(expr))
+
+
+def _check_python_names(names: Names) -> None:
+    for name in names.parameters:
+        if not name.isidentifier() or keyword.iskeyword(name) or name in _RESERVED_PYTHON \
+                or name.startswith("_"):
+            raise OutputError(f"parameter '{name}' cannot be a Python keyword argument; "
+                              "give it a value in 'values' or rename it")
+
+
+# States per kernel call: the live temporaries of one chunk (32 kB arrays) stay in L2 cache,
+# and the per-call cost of each NumPy operation is spread over enough states.
+CHUNK = 4096
+
+_PYTHON_PRELUDE = [
+    "def _inputs(*arrays):",
+    "    \"\"\"Arrays (N,) or (B, N) -> joint-first (N, count) arrays, the batch shape.\"\"\"",
+    "    arrays = [numpy.asarray(a, dtype=float) for a in arrays]",
+    "    for a in arrays:",
+    "        if a.ndim not in (1, 2) or a.shape[-1] != N:",
+    "            raise ValueError(f'expected shape ({N},) or (B, {N}), got {a.shape}')",
+    "    batch = numpy.broadcast_shapes(*(a.shape[:-1] for a in arrays))",
+    "    # Joint index first: each q[i] is then one contiguous array over the states.",
+    "    return [numpy.ascontiguousarray(numpy.broadcast_to(a, batch + (N,)).reshape(-1, N).T)",
+    "            for a in arrays], batch",
+    "",
+    "",
+    "def _run(kernel, inputs, batch, shape, params):",
+    "    \"\"\"``kernel`` over chunks of CHUNK states; the result shaped batch + shape.\"\"\"",
+    "    count = inputs[0].shape[1]",
+    "    out = numpy.zeros(shape + (count,))",
+    "    scalars = all(numpy.ndim(p) == 0 for p in params)",
+    "    if count == 1 and scalars:",
+    "        # One state: plain floats, far cheaper than NumPy operations on 1-element arrays.",
+    "        kernel(*(a[:, 0].tolist() for a in inputs), out[..., 0], *(float(p) for p in params))",
+    "        return out[..., 0].reshape(batch + shape)",
+    "    # Array-valued parameters broadcast against the whole batch: one call then.",
+    "    step = CHUNK if scalars else count",
+    "    for start in range(0, count, step):",
+    "        part = slice(start, start + step)",
+    "        kernel(*(a[:, part] for a in inputs), out[..., part], *params)",
+    "    out = numpy.moveaxis(out, -1, 0)",
+    "    return numpy.ascontiguousarray(out.reshape(batch + shape))",
+]
+
+
+def _released(lines: list[tuple[str, set[str]]], temps: set[str]) -> list[str]:
+    """Code lines with ``del`` after each temporary's last use, so that NumPy reuses the
+    freed (still cached) buffers instead of keeping every temporary of the chunk alive."""
+    last = {}
+    for k, (_, reads) in enumerate(lines):
+        for name in reads & temps:
+            last[name] = k
+    dead: dict[int, list[str]] = {}
+    for name, k in last.items():
+        dead.setdefault(k, []).append(name)
+    out = []
+    for k, (text, _) in enumerate(lines):
+        out.append(text)
+        if k in dead:
+            out.append("    del " + ", ".join(sorted(dead[k], key=lambda s: (len(s), s))))
+    return out
+
+
+def _trig_pairs(assignments) -> dict:
+    """{angle: (cos temp, sin temp)} for every angle whose cosine and sine are both named."""
+    found: dict = {}
+    for temp, expr in assignments:
+        if expr.func in (sp.cos, sp.sin):
+            found.setdefault(expr.args[0], {})[expr.func] = temp
+    return {arg: (both[sp.cos], both[sp.sin]) for arg, both in found.items() if len(both) == 2}
+
+
+def _half_angle(angle: str, cos_temp, sin_temp, reads: set[str]) -> list[tuple[str, set[str]]]:
+    """cos and sin of one angle from t = tan(angle / 2): c = (1 - t²)/(1 + t²),
+    s = 2t/(1 + t²). NumPy's float64 tan is vectorised where its sin and cos are not, so
+    this is about three times cheaper; |t| stays below ~1e16 for any finite double angle,
+    so t² cannot overflow, and both results keep a relative error of a few ulp."""
+    t, u = f"_t{sin_temp}", f"_u{sin_temp}"
+    return [(f"    {t} = numpy.tan(0.5*{angle})", reads),
+            (f"    {t}2 = {t}*{t}", {t}),
+            (f"    {u} = 1/(1 + {t}2)", {f"{t}2"}),
+            (f"    {cos_temp} = (1 - {t}2)*{u}", {f"{t}2", u}),
+            (f"    {sin_temp} = 2*{t}*{u}", {t, u})]
+
+
+def python_module(model: CSEModel, source: str = "an exercise") -> str:
+    """A NumPy-only module with ``tau(q, qd, qdd)``, ``M(q)``, ``C(q, qd)``, ``G(q)``.
+
+    Each public function reshapes its inputs to joint-first (N, count) arrays and runs a
+    kernel (the straight-line program, one NumPy operation per arithmetic operation) over
+    chunks of :data:`CHUNK` states.
+    """
+    names = Names.of(model)
+    _check_python_names(names)
+    printer = _NumpyPrinter()
+    n = model.n
+    kwargs = "".join(f", {name}" for name in names.parameters)
+    star = ", *" if names.parameters else ""
+    out = ['"""' + "\n".join(header_lines(model, names, source)),
+           "",
+           "Each function takes arrays of shape (N,) or a batch (B, N) and returns (N,), (N, N)",
+           "or (B, N), (B, N, N). NumPy only.", '"""', "", "import numpy", "",
+           f"N = {n}", f"PARAMETERS = {names.parameters!r}", f"CHUNK = {CHUNK}", "", "",
+           *_PYTHON_PRELUDE]
+    params = dict(zip(names.parameters, (f"p{i}" for i in range(1, len(names.parameters) + 1))))
+    idents = ", ".join(params.values())
+    for quantity, inputs in QUANTITIES:
+        block = getattr(model, quantity)
+        assignments, outputs = names.block(block)
+        used = names.used(assignments, outputs)
+        signature = ", ".join(inputs) + ", out" + "".join(f", {p}" for p in params.values())
+        out += ["", "", f"def _{quantity}_kernel({signature}):",
+                f"    \"\"\"{quantity} of count states: inputs (N, count), out {_SHAPES[quantity]}.\"\"\""]
+        lines: list[tuple[str, set[str]]] = []
+        for kind in inputs:
+            for i in range(1, n + 1):
+                if f"{kind}{i}" in used:
+                    lines.append((f"    {kind}{i} = {kind}[{i - 1}]", set()))
+        pairs = _trig_pairs(assignments)
+        done = set()
+        for temp, expr in assignments:
+            if temp in done:
+                continue
+            reads = {s.name for s in expr.free_symbols}
+            arg = expr.args[0] if expr.func in (sp.cos, sp.sin) else None
+            if arg is not None and arg in pairs:
+                cos_temp, sin_temp = pairs[arg]
+                lines += _half_angle(printer.doprint(arg), cos_temp, sin_temp, reads)
+                done |= {cos_temp, sin_temp}
+            else:
+                lines.append((f"    {temp} = {printer.doprint(expr)}", reads))
+        for i in range(outputs.rows):
+            for j in range(outputs.cols):
+                entry = outputs[i, j]
+                if entry != 0:
+                    index = f"{i}" if outputs.cols == 1 else f"{i}, {j}"
+                    lines.append((f"    out[{index}] = {printer.doprint(entry)}",
+                                  {s.name for s in entry.free_symbols}))
+        temps = {name for _, reads in lines for name in reads}
+        out += _released(lines, temps)
+        shape = f"({n},)" if outputs.cols == 1 else f"({n}, {n})"
+        out += ["", "", f"def {quantity}({', '.join(inputs)}{star}{kwargs}):",
+                f"    \"\"\"{DOCS[quantity]}\"\"\"",
+                f"    arrays, batch = _inputs({', '.join(inputs)})"]
+        # Parameters first: a parameter may be named like an internal local (q1, x3).
+        for name, ident in params.items():
+            out.append(f"    {ident} = numpy.asarray({name}, dtype=float)")
+        out.append(f"    return _run(_{quantity}_kernel, arrays, batch, {shape}, "
+                   f"({idents}{',' if len(params) == 1 else ''}))")
+    return "\n".join(out) + "\n"
+
+
+_SHAPES = {"tau": "(N, count)", "M": "(N, N, count)", "C": "(N, N, count)", "G": "(N, count)"}
+
+
+def standalone(model: CSEModel, prefix: str, source: str) -> str:
+    """The module as one text (``prefix`` does not apply: Python has modules)."""
+    return python_module(model, source)
+
+
+def files(model: CSEModel, output: Path, prefix: str, source: str) -> dict[Path, str]:
+    """{path: text} to write for ``-o output``: the module itself."""
+    return {output: python_module(model, source)}
