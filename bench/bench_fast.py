@@ -67,13 +67,13 @@ def kane_run(name: str) -> dict:
     import sympy as sp
     from sympy.physics.mechanics import (KanesMethod, Point, ReferenceFrame, RigidBody,
                                          dynamicsymbols, inertia)
-    from robodyn.solvers.robots.cse.model import exact_values
+    from robodyn.solvers.robots.symbols import by_name, exact_values, substitute
     problem = _exercise(name).problem
     robot = problem.robot
-    by_name = {k.name: v for k, v in exact_values(problem.values).items()}
+    named = by_name(exact_values(problem.values))
 
     def num(x):
-        return x.xreplace({s: by_name[s.name] for s in x.free_symbols if s.name in by_name})
+        return substitute(x, named)
 
     n = len(robot.links)
     start = time.perf_counter()

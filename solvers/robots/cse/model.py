@@ -10,7 +10,8 @@ How:
   (inertias about the joint-frame origins, base inertial parameters, c23 grouping of
   parallel axes); every intermediate (sines and cosines, ω, ω̇, U, v̇, F, N, f, n
   components) is named by a :class:`~robodyn.solvers.robots.cse.program.Program` as it is made.
-- Numeric parameters are made exact Rationals, so the zeros of a numeric DH table are
+- Numeric parameters are made exact Rationals
+  (:func:`~robodyn.solvers.robots.symbols.substituted_robot`), so the zeros of a numeric DH table are
   exact zeros and prune terms; they become floats only when code is printed.
 - A standard-DH robot is run in its joint frames (frame i' = frame i-1 moved by
   RotZ(θ_i) TransZ(d_i), joint i along z_{i'}), which turns every row into a modified row
@@ -28,18 +29,18 @@ How:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass
 from types import MappingProxyType
-from typing import Mapping, Sequence
+from typing import Mapping
 
 import sympy as sp
 
-from robodyn.solvers.robots.cse.program import ZERO3, CSEBlock, Program
 from robodyn.solvers.exercise.model import Robot
+from robodyn.solvers.robots.cse.program import ZERO3, CSEBlock, Program
 from robodyn.solvers.robots.cse.recursion import Chain
+from robodyn.solvers.robots.symbols import robot_symbols, substituted_robot
 
-__all__ = ["CSEModel", "CSEBlock", "fast_model", "fast_tau", "exact_values"]
-
+__all__ = ["CSEModel", "CSEBlock", "fast_model", "fast_tau"]
 
 
 @dataclass(frozen=True)
@@ -61,19 +62,6 @@ class CSEModel:
         return len(self.q)
 
 
-def exact_values(values: Mapping[sp.Symbol, object]) -> dict[sp.Symbol, sp.Expr]:
-    """``values`` with floats made exact Rationals of their shortest decimal (0.4318 -> 2159/5000)."""
-    return {symbol: _exact(value) for symbol, value in values.items()}
-
-
-def _exact(value) -> sp.Expr:
-    if isinstance(value, float):
-        return sp.Rational(repr(value))
-    value = value if isinstance(value, sp.Basic) else sp.Integer(value)
-    floats = {f: sp.Rational(repr(float(f))) for f in value.atoms(sp.Float)}
-    return value.xreplace(floats) if floats else value
-
-
 def _pick_prefix(symbols) -> str:
     names = {s.name for s in symbols}
     prefix = "x"
@@ -82,39 +70,10 @@ def _pick_prefix(symbols) -> str:
     return prefix
 
 
-def _substituted(robot: Robot, values: Mapping[sp.Symbol, sp.Expr]) -> Robot:
-    """``robot`` with ``values`` put in (matched by name) and every float made exact."""
-    by_name = {getattr(k, "name", str(k)): v for k, v in exact_values(values).items()}
-
-    def put(x):
-        if isinstance(x, (int, float)):   # a Python number in a hand-built model
-            x = sp.Integer(x) if isinstance(x, int) else sp.Float(x)
-        x = _exact(x)
-        mapping = {s: by_name[s.name] for s in x.free_symbols if s.name in by_name}
-        return x.xreplace(mapping) if mapping else x
-
-    links = tuple(replace(link, **{f.name: put(getattr(link, f.name))
-                                   for f in fields(link) if f.name not in ("joint", "q")})
-                  for link in robot.links)
-    tool = None if robot.tool is None else replace(
-        robot.tool, **{f.name: put(getattr(robot.tool, f.name)) for f in fields(robot.tool)})
-    return replace(robot, links=links, tool=tool, gravity=put(robot.gravity),
-                   tool_force=put(robot.tool_force), tool_moment=put(robot.tool_moment))
-
-
 def _prepared(robot: Robot, values) -> tuple[Robot, Chain, tuple, bool]:
     """The substituted robot, its chain, -gravity and whether a tool wrench acts."""
-    robot = _substituted(robot, values)
-    every = set(robot.q) | set(robot.qd) | set(robot.qdd)
-    every |= set(robot.gravity.free_symbols) | robot.tool_force.free_symbols | \
-        robot.tool_moment.free_symbols
-    for link in robot.links:
-        for part in (link.alpha, link.a, link.d, link.theta, link.mass, link.com, link.inertia):
-            every |= part.free_symbols
-    if robot.tool is not None:
-        for part in (robot.tool.alpha, robot.tool.a, robot.tool.d, robot.tool.theta):
-            every |= part.free_symbols
-    chain = Chain(robot, Program(_pick_prefix(every)))
+    robot = substituted_robot(robot, values)
+    chain = Chain(robot, Program(_pick_prefix(robot_symbols(robot))))
     has_wrench = any(e != 0 for e in (*robot.tool_force, *robot.tool_moment))
     return robot, chain, tuple(-e for e in robot.gravity), has_wrench
 
@@ -149,11 +108,7 @@ def fast_model(robot: Robot, values: Mapping[sp.Symbol, sp.Expr] = MappingProxyT
         C[:, j] = sp.Matrix(chain.rne(qd, unit, zeros, ZERO3, False))
     blocks = [program.block(sp.Matrix(tau)), program.block(M), program.block(C),
               program.block(sp.Matrix(G))]
-    free = set()
-    for block in blocks:
-        free |= block.outputs.free_symbols
-        for _, expr in block.assignments:
-            free |= expr.free_symbols
+    free = set().union(*(block.symbols_read() for block in blocks))
     parameters = tuple(sorted((s for s in free - inputs if not program.is_temp(s)),
                               key=lambda s: s.name))
     return CSEModel(q, qd, qdd, parameters, *blocks)

@@ -2,8 +2,9 @@
 
 In: a :class:`~robodyn.solvers.exercise.model.Robot` whose parameters are already numbers or
 symbols of the caller's choice, and a :class:`~robodyn.solvers.robots.cse.program.Program`.
-Out: :class:`Chain` -- the robot as joint-frame bodies; :meth:`Chain.rne` writes joint
-forces τ for given (symbolic) velocities and accelerations into the program.
+Out: :class:`Chain` -- the robot as joint-frame links (:class:`RecursionLink`; not the
+exercise model's rigid :class:`~robodyn.solvers.exercise.model.Body`); :meth:`Chain.rne`
+writes joint forces τ for given (symbolic) velocities and accelerations into the program.
 
 Each link is described at its joint-frame ORIGIN: mass m, first moments MS = m c and the
 inertia J = I_C + m(|c|² 1 - c cᵀ) about the origin. With U = ω̇̃ + ω̃ω̃ (one 3x3 per link,
@@ -31,10 +32,10 @@ import sympy as sp
 
 from robodyn.solvers.robots.cse.program import ZERO3, Program, Vec, add, cross, cross_z, matTvec, \
     matvec, scale
-from robodyn.solvers.robots.kinematics import dh_transform
+from robodyn.solvers.robots.dh import dh_transform
 from robodyn.solvers.exercise.model import Robot
 
-__all__ = ["Chain", "Body"]
+__all__ = ["Chain", "RecursionLink"]
 
 HALF = sp.Rational(1, 2)
 Z: Vec = (sp.S.Zero, sp.S.Zero, sp.S.One)
@@ -42,7 +43,7 @@ Matrix3 = tuple  # three rows of three sympy expressions
 
 
 @dataclass(frozen=True)
-class Body:
+class RecursionLink:
     """One moving link in its joint frame: R, p place it in its parent joint frame.
 
     ``MS`` (first moments) and ``J`` (inertia) are about the joint-frame origin.
@@ -80,7 +81,7 @@ class Chain:
         self.program = program
         name = program.name
         standard = robot.convention == "standard"
-        self.bodies: list[Body] = []
+        self.links: list[RecursionLink] = []
         geometry, raw_inertia = [], []
         previous = None   # the standard row before, whose (alpha, a) ends at this joint
         previous_rot = None   # the previous body's rotation, before naming (for grouping)
@@ -115,7 +116,7 @@ class Chain:
             geometry.append((revolute, R, p, grouped))
             previous, previous_rot = link, (raw if revolute else None)
         for (revolute, R, p, grouped), (m, MS, J) in zip(geometry, _regrouped(raw_inertia)):
-            self.bodies.append(Body(revolute, R, p, m, program.vec(MS),
+            self.links.append(RecursionLink(revolute, R, p, m, program.vec(MS),
                                     tuple(program.vec(J[i, j] for j in range(3))
                                           for i in range(3)), grouped))
         # The tool frame seen from the last joint frame.
@@ -151,16 +152,16 @@ class Chain:
         wa = wb = dw = ZERO3
         dv = vec(base_acc)
         U = None   # the parent's U; None for the fixed base
-        history: list[tuple[Vec, Vec, Vec, Sequence]] = []   # (wa, wb, dw) per body
+        history: list[tuple[Vec, Vec, Vec]] = []   # (wa, wb, dw) per link
         forces: list[tuple[Vec, Vec]] = []
-        for k, body in enumerate(self.bodies):
+        for k, body in enumerate(self.links):
             R, p = body.R, body.p
             reach = dv if U is None else vec(add(dv, _matvec_named(name, U, p)))
             dv = vec(matTvec(R, reach))
             if body.grouped is not None:
                 # Rotational state straight from the grandparent, rate q̇_j + q̇_k.
                 g = body.grouped
-                pa, pb, pdw = history[k - 2][:3] if k >= 2 else (ZERO3, ZERO3, ZERO3)
+                pa, pb, pdw = history[k - 2] if k >= 2 else (ZERO3, ZERO3, ZERO3)
                 rate_a, rate_b = qa[k - 1] + qa[k], qb[k - 1] + qb[k]
                 acc = qdd[k - 1] + qdd[k]
                 wa_in, dw_in = vec(matTvec(g, pa)), matTvec(g, pdw)
@@ -181,7 +182,7 @@ class Chain:
                     add(scale(qb[k], cross_z(wa)), scale(qa[k], cross_z(wb)))
                 dv = vec(add(dv, coriolis, scale(qdd[k], Z)))
                 dw = vec(dw_in)
-            history.append((wa, wb, dw, None))
+            history.append((wa, wb, dw))
             U = _u_matrix(name, dw, wa, wb, same)
             if body.massless:
                 forces.append((ZERO3, ZERO3))
@@ -194,9 +195,9 @@ class Chain:
             forces.append((F, N))
         f, n = (self.tool_force, self.tool_moment) if tool_wrench else (ZERO3, ZERO3)
         R = p = None   # the child's placement; None while the child is the tool frame
-        tau: list[sp.Expr] = [sp.S.Zero] * len(self.bodies)
-        for k in range(len(self.bodies) - 1, first - 1, -1):
-            body = self.bodies[k]
+        tau: list[sp.Expr] = [sp.S.Zero] * len(self.links)
+        for k in range(len(self.links) - 1, first - 1, -1):
+            body = self.links[k]
             F, N = forces[k]
             if R is None:   # the tool wrench is already in this frame
                 f_in, n_in = f, n
