@@ -4,7 +4,9 @@ In: a :class:`~robodyn.solvers.exercise.model.Robot` and its :class:`Kinematics`
 Out: :class:`EulerLagrange` -- the inertia matrix M(q) = Σ m_i J_vᵀ J_v + J_ωᵀ I J_ω (link
 frames), the kinetic energy T = ½ q̇ᵀ M q̇, the potential energy U = -Σ m_i p_{C_i}ᵀ g, the
 Lagrangian L = T - U and τ_i = d/dt ∂L/∂q̇_i - ∂L/∂q_i (+ the tool wrench, J_eᵀ F), with the
-Steps in the order of the source document (its exercise 11).
+Steps in the order of the source document (its exercise 11). The two halves are
+:func:`energies` (M, T, U, L) and :func:`lagrange_equations` (τ), so an exercise that asks
+for the energies alone does not pay for the equations.
 """
 
 from __future__ import annotations
@@ -14,12 +16,25 @@ from dataclasses import dataclass
 import sympy as sp
 
 from robodyn.solvers.unevaluated import plus, times
-from robodyn.solvers.robots.kinematics import Kinematics, grouping_symbols, rotation, translation
+from robodyn.solvers.robots.dh import rotation, translation
+from robodyn.solvers.robots.kinematics import Kinematics, angular_jacobian
+from robodyn.solvers.robots.symbols import grouping_symbols
 from robodyn.solvers.exercise.model import Robot
 from robodyn.solvers.robots.simplify import readable, readable_matrix
 from robodyn.solvers.steps import Step, section
 
-__all__ = ["EulerLagrange", "euler_lagrange"]
+__all__ = ["EulerLagrange", "Energies", "euler_lagrange", "energies", "lagrange_equations"]
+
+
+@dataclass(frozen=True)
+class Energies:
+    """M (from the Jacobians), T, U and the Lagrangian L = T - U, in readable form."""
+
+    M: sp.ImmutableMatrix
+    kinetic_energy: sp.Expr
+    potential_energy: sp.Expr
+    lagrangian: sp.Expr
+    steps: tuple[Step, ...]
 
 
 @dataclass(frozen=True)
@@ -38,31 +53,44 @@ def _tool_wrench_torque(robot: Robot, kin: Kinematics) -> sp.ImmutableMatrix | N
     """J_eᵀ (f, n) in the base frame: the torques that hold the tool wrench, or None."""
     if not any(robot.tool_force) and not any(robot.tool_moment):
         return None
-    n = len(robot.links)
     Te = kin.T0[-1]
     Re, pe = rotation(Te), translation(Te)
     Jv = pe.jacobian(sp.Matrix(robot.q))
-    columns = [kin.axes0[j] if robot.links[j].joint == "revolute" else sp.zeros(3, 1)
-               for j in range(n)]
-    Jw = sp.Matrix.hstack(*columns)
+    Jw = angular_jacobian(robot, kin.axes0, len(robot.links) - 1)
     return sp.ImmutableMatrix(Jv.T * (Re * robot.tool_force) + Jw.T * (Re * robot.tool_moment))
 
 
-def euler_lagrange(robot: Robot, kin: Kinematics, detailed: bool = True) -> EulerLagrange:
-    """M, T, U, L and τ by the Euler-Lagrange equations.
-
-    ``detailed`` records the substituted forms (Jᵀ J products); without it only results.
-    """
-    q, qd, qdd = robot.q, robot.qd, robot.qdd
+def _tidier(robot: Robot):
+    """The readable form of an expression or matrix of ``robot``'s dynamics."""
+    qd, qdd = robot.qd, robot.qdd
     grouping = grouping_symbols(robot)
-    n = len(robot.links)
-    names = kin.names
 
     def tidy(x):
         if isinstance(x, sp.MatrixBase):
-            return readable_matrix(x, q, qd, qdd, grouping)
-        return readable(x, q, qd, qdd, grouping)
+            return readable_matrix(x, qd, qdd, grouping)
+        return readable(x, qd, qdd, grouping)
 
+    return tidy
+
+
+def euler_lagrange(robot: Robot, kin: Kinematics, detailed: bool = True) -> EulerLagrange:
+    """M, T, U, L and τ by the Euler-Lagrange equations (:func:`energies`, then
+    :func:`lagrange_equations`).
+
+    ``detailed`` records the substituted forms (Jᵀ J products); without it only results.
+    """
+    found = energies(robot, kin, detailed)
+    tau, steps = lagrange_equations(robot, kin, found, detailed)
+    return EulerLagrange(found.M, found.kinetic_energy, found.potential_energy,
+                         found.lagrangian, tau, found.steps + steps)
+
+
+def energies(robot: Robot, kin: Kinematics, detailed: bool = True) -> Energies:
+    """M = Σ m_i J_vᵀ J_v + J_ωᵀ I J_ω, T = ½ q̇ᵀ M q̇, U = -Σ m_i p_{C_i}ᵀ g and L = T - U."""
+    tidy = _tidier(robot)
+    qd = robot.qd
+    n = len(robot.links)
+    names = kin.names
     steps = [section("el.kinetic")]
     M = sp.zeros(n, n)
     for k, link in enumerate(robot.links):
@@ -89,8 +117,18 @@ def euler_lagrange(robot: Robot, kin: Kinematics, detailed: bool = True) -> Eule
     steps.append(Step("el.potential", {}, (display, U) if detailed else (U,)))
     L = tidy(T - U)
     steps.append(Step("el.lagrangian", {}, (sp.Add(T, -U, evaluate=False), L) if detailed else (L,)))
+    return Energies(sp.ImmutableMatrix(M), T, U, L, tuple(steps))
 
-    steps.append(section("el.equations"))
+
+def lagrange_equations(robot: Robot, kin: Kinematics, found: Energies,
+                       detailed: bool = True) -> tuple[sp.ImmutableMatrix, tuple[Step, ...]]:
+    """τ_i = d/dt ∂L/∂q̇_i - ∂L/∂q_i (+ J_eᵀ F) from the energies, and the steps."""
+    tidy = _tidier(robot)
+    q, qd, qdd = robot.q, robot.qd, robot.qdd
+    n = len(robot.links)
+    M, U = found.M, found.potential_energy
+    qd_vec = sp.ImmutableMatrix(qd)
+    steps = [section("el.equations")]
     wrench = _tool_wrench_torque(robot, kin)
     tool = "e" if robot.tool is not None else str(n + 1)
     if wrench is not None:
@@ -112,4 +150,4 @@ def euler_lagrange(robot: Robot, kin: Kinematics, detailed: bool = True) -> Eule
         tau.append(tau_i)
     tau_vec = sp.ImmutableMatrix(tau)
     steps.append(Step("el.result", {}, (tau_vec,)))
-    return EulerLagrange(sp.ImmutableMatrix(M), T, U, L, tau_vec, tuple(steps))
+    return tau_vec, tuple(steps)

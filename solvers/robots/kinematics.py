@@ -6,12 +6,7 @@ base T_i^0, the centres of mass p_{C_i}^0, the joint axes and origins in the bas
 Jacobians J_v (of each centre of mass), J_ω (base frame) and J_ω^{C_i} (link frame);
 :func:`kinematics_steps` records them as the source document shows them.
 
-Conventions:
-- modified (Craig): T_i^{i-1} = RotX(alpha_{i-1}) TransX(a_{i-1}) RotZ(theta_i) TransZ(d_i);
-  joint i acts along z_i;
-- standard: T_i^{i-1} = RotZ(theta_i) TransZ(d_i) TransX(a_i) RotX(alpha_i); joint i acts
-  along z_{i-1}.
-The tool frame {e} is one more row of the robot's own convention.
+The DH rows themselves (both conventions, the tool row) are :mod:`~robodyn.solvers.robots.dh`.
 """
 
 from __future__ import annotations
@@ -22,54 +17,11 @@ import sympy as sp
 
 from robodyn.solvers.unevaluated import Degrees, times
 from robodyn.solvers.exercise.model import Robot
+from robodyn.solvers.robots.dh import dh_rows, dh_transform, frame_names, rotation, translation
 from robodyn.solvers.robots.simplify import simplify_trig
 from robodyn.solvers.steps import Step, section
 
-__all__ = ["Kinematics", "dh_transform", "forward_kinematics", "kinematics_steps",
-           "rotation", "translation", "frame_names", "grouping_symbols"]
-
-
-def dh_transform(convention: str, alpha: sp.Expr, a: sp.Expr, d: sp.Expr,
-                 theta: sp.Expr) -> sp.ImmutableMatrix:
-    """The homogeneous transform of one DH row.
-
-    >>> dh_transform("modified", 0, 1, 2, 0)[:3, 3].T
-    Matrix([[1, 0, 2]])
-    """
-    ca, sa, ct, st = sp.cos(alpha), sp.sin(alpha), sp.cos(theta), sp.sin(theta)
-    if convention == "modified":
-        rows = [[ct, -st, 0, a],
-                [st * ca, ct * ca, -sa, -sa * d],
-                [st * sa, ct * sa, ca, ca * d],
-                [0, 0, 0, 1]]
-    else:
-        rows = [[ct, -st * ca, st * sa, a * ct],
-                [st, ct * ca, -ct * sa, a * st],
-                [0, sa, ca, d],
-                [0, 0, 0, 1]]
-    return sp.ImmutableMatrix(rows)
-
-
-def rotation(T: sp.MatrixBase) -> sp.ImmutableMatrix:
-    return sp.ImmutableMatrix(T[:3, :3])
-
-
-def translation(T: sp.MatrixBase) -> sp.ImmutableMatrix:
-    return sp.ImmutableMatrix(T[:3, 3])
-
-
-def frame_names(robot: Robot) -> tuple[str, ...]:
-    """"1".."N", plus "e" when the robot has a tool frame."""
-    names = tuple(str(i) for i in range(1, len(robot.links) + 1))
-    return names + (("e",) if robot.tool is not None else ())
-
-
-def grouping_symbols(robot: Robot) -> frozenset:
-    """Masses, inertias and gravity symbols: results are grouped by them when factored."""
-    symbols = set(robot.gravity.free_symbols)
-    for link in robot.links:
-        symbols |= link.mass.free_symbols | link.inertia.free_symbols
-    return frozenset(symbols)
+__all__ = ["Kinematics", "forward_kinematics", "angular_jacobian", "kinematics_steps"]
 
 
 def _tidy(matrix: sp.MatrixBase, grouping=()) -> sp.ImmutableMatrix:
@@ -98,13 +50,17 @@ class Kinematics:
     Jw_link: tuple[sp.ImmutableMatrix, ...]
 
 
+def angular_jacobian(robot: Robot, axes0, last: int) -> sp.ImmutableMatrix:
+    """J_ω (base frame) of a frame moved by joints 1..last+1: column j is joint j+1's axis
+    if that joint is revolute and j <= last, zero otherwise (3xN)."""
+    return sp.ImmutableMatrix.hstack(*[
+        axes0[j] if j <= last and link.joint == "revolute" else sp.zeros(3, 1)
+        for j, link in enumerate(robot.links)])
+
+
 def forward_kinematics(robot: Robot) -> Kinematics:
     """Transforms, centres of mass and Jacobians of ``robot`` (entries trig-simplified)."""
-    rows = [(l.alpha, l.a, l.d, l.theta) for l in robot.links]
-    if robot.tool is not None:
-        t = robot.tool
-        rows.append((t.alpha, t.a, t.d, t.theta))
-    link_T = tuple(dh_transform(robot.convention, *row) for row in rows)
+    link_T = tuple(dh_transform(robot.convention, *row) for row in dh_rows(robot))
     T0, current = [], sp.eye(4)
     for T in link_T:
         current = _tidy(current * T)
@@ -121,9 +77,7 @@ def forward_kinematics(robot: Robot) -> Kinematics:
     Jv, Jw, Jw_link = [], [], []
     for k in range(n):
         Jv.append(_tidy(com0[k].jacobian(sp.Matrix(q))))
-        columns = [axes0[j] if j <= k and robot.links[j].joint == "revolute" else sp.zeros(3, 1)
-                   for j in range(n)]
-        Jw_k = sp.ImmutableMatrix.hstack(*columns)
+        Jw_k = angular_jacobian(robot, axes0, k)
         Jw.append(Jw_k)
         Jw_link.append(_tidy(rotation(T0[k]).T * Jw_k))
     return Kinematics(frame_names(robot), link_T, tuple(T0), com0, axes0, origins0,
@@ -142,27 +96,16 @@ def _in_degrees(angle: sp.Expr) -> sp.Basic:
 
 
 def kinematics_steps(robot: Robot, kin: Kinematics, jacobians: bool = True,
-                     detailed: bool = True) -> list[Step]:
+                     detailed: bool = True, kinematics: bool = True) -> list[Step]:
     """The kinematics as the source shows it: DH table, T_i^{i-1}, products, p_{C_i}^0, J.
 
-    With ``detailed`` false (big robots) only results are recorded, no substituted forms.
+    ``kinematics`` records the DH table, the link transforms and their products;
+    ``jacobians`` the centres of mass and the Jacobians. With ``detailed`` false (big
+    robots) only results are recorded, no substituted forms.
     """
-    convention = robot.convention
-    steps = [section("robot.kinematics")]
-    shown = _in_degrees if robot.angles == "degrees" else (lambda angle: angle)
-    table = [(shown(l.alpha), l.a, l.d, shown(l.theta)) for l in robot.links]
-    if robot.tool is not None:
-        table.append((shown(robot.tool.alpha), robot.tool.a, robot.tool.d, shown(robot.tool.theta)))
-    steps.append(Step(f"kin.dh_table.{convention}",
-                      data={"rows": tuple((name, *row) for name, row in zip(kin.names, table))}))
-    parents = ("0",) + kin.names[:-1]
-    for name, parent, T in zip(kin.names, parents, kin.link_T):
-        steps.append(Step(f"kin.link_transform.{convention}", {"i": name, "p": parent}, (T,)))
-    for k in range(1, len(kin.names)):
-        name, parent = kin.names[k], kin.names[k - 1]
-        forms = ((times(kin.T0[k - 1], kin.link_T[k]), kin.T0[k]) if detailed else (kin.T0[k],))
-        steps.append(Step("kin.compose", {"i": name, "p": parent}, forms))
-    steps.append(Step("kin.done"))
+    steps = []
+    if kinematics:
+        steps += _transform_steps(robot, kin, detailed)
     if jacobians:
         steps.append(section("robot.jacobians"))
         for k, link in enumerate(robot.links):
@@ -179,4 +122,23 @@ def kinematics_steps(robot: Robot, kin: Kinematics, jacobians: bool = True,
             forms = ((times(sp.Transpose(R), kin.Jw[k]), kin.Jw_link[k])
                      if detailed else (kin.Jw_link[k],))
             steps.append(Step("kin.jw_link", {"i": kin.names[k]}, forms))
+    return steps
+
+
+def _transform_steps(robot: Robot, kin: Kinematics, detailed: bool) -> list[Step]:
+    """The DH table, each T_i^{i-1} and the products T_i^0."""
+    convention = robot.convention
+    steps = [section("robot.kinematics")]
+    shown = _in_degrees if robot.angles == "degrees" else (lambda angle: angle)
+    table = [(shown(alpha), a, d, shown(theta)) for alpha, a, d, theta in dh_rows(robot)]
+    steps.append(Step(f"kin.dh_table.{convention}",
+                      data={"rows": tuple((name, *row) for name, row in zip(kin.names, table))}))
+    parents = ("0",) + kin.names[:-1]
+    for name, parent, T in zip(kin.names, parents, kin.link_T):
+        steps.append(Step(f"kin.link_transform.{convention}", {"i": name, "p": parent}, (T,)))
+    for k in range(1, len(kin.names)):
+        name, parent = kin.names[k], kin.names[k - 1]
+        forms = ((times(kin.T0[k - 1], kin.link_T[k]), kin.T0[k]) if detailed else (kin.T0[k],))
+        steps.append(Step("kin.compose", {"i": name, "p": parent}, forms))
+    steps.append(Step("kin.done"))
     return steps

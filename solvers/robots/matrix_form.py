@@ -1,6 +1,8 @@
 """The matrix form M(q) q̈ + C(q, q̇) q̇ + G(q) = τ, and the skew-symmetry of Ṁ - 2C.
 
 In: τ (Nx1, linear in q̈ and quadratic in q̇) and optionally M (e.g. from the Jacobians).
+This is the matrix form of the equations of motion (the module was ``factorization.py``).
+
 Out: :class:`Factorization` -- M (∂τ/∂q̈ when not given), C by Christoffel symbols
 C_kj = Σ_i ½ (∂M_kj/∂q_i + ∂M_ki/∂q_j - ∂M_ij/∂q_k) q̇_i, G = τ(q, 0, 0) (gravity and the
 tool wrench), Ṁ, Ṁ - 2C and whether it is skew-symmetric (proved exactly with
@@ -22,12 +24,14 @@ __all__ = ["Factorization", "factorize", "christoffel_C", "mass_matrix_from_tau"
 
 @dataclass(frozen=True)
 class Factorization:
+    """M, C, G and, when the skew-symmetry was asked for, Ṁ, Ṁ - 2C and the verdict."""
+
     M: sp.ImmutableMatrix
     C: sp.ImmutableMatrix
     G: sp.ImmutableMatrix
-    Mdot: sp.ImmutableMatrix
-    Mdot_minus_2C: sp.ImmutableMatrix
-    skew_symmetric: bool
+    Mdot: sp.ImmutableMatrix | None
+    Mdot_minus_2C: sp.ImmutableMatrix | None
+    skew_symmetric: bool | None
     steps: tuple[Step, ...]
 
 
@@ -49,29 +53,31 @@ def christoffel_C(M: sp.MatrixBase, q, qd) -> sp.ImmutableMatrix:
 
 
 def factorize(robot: Robot, tau: sp.MatrixBase, M: sp.MatrixBase | None = None,
-              grouping=()) -> Factorization:
-    """M, C, G, Ṁ, Ṁ - 2C of ``robot`` given its τ (and M if already known), in readable form."""
+              grouping=(), matrices: bool = True, skew_symmetry: bool = True) -> Factorization:
+    """M, C, G, Ṁ, Ṁ - 2C of ``robot`` given its τ (and M if already known), in readable form.
+
+    ``matrices`` records the steps of M, C and G; ``skew_symmetry`` computes Ṁ and Ṁ - 2C,
+    decides the skew-symmetry and records those steps (else the three are None).
+    """
     q, qd, qdd = robot.q, robot.qd, robot.qdd
 
     def tidy(x):
-        return readable_matrix(x, q, qd, qdd, grouping)
+        return readable_matrix(x, qd, qdd, grouping)
 
     M = tidy(M if M is not None else mass_matrix_from_tau(tau, qdd))
     at_rest = {s: 0 for s in (*qd, *qdd)}
     G = tidy(sp.ImmutableMatrix(tau).xreplace(at_rest))
     C = tidy(christoffel_C(M, q, qd))
-    n = len(q)
-    Mdot = tidy(sum((sp.diff(M, q[i]) * qd[i] for i in range(n)), sp.zeros(n, n)))
-    S = tidy(Mdot - 2 * C)
-    skew = all(vanishes(S[i, j] + S[j, i]) for i in range(n) for j in range(i, n))
-    steps = [
-        section("fact"),
-        Step("fact.model", {}, ()),
-        Step("fact.M", {}, (M,)),
-        Step("fact.C", {}, (C,)),
-        Step("fact.G", {}, (G,)),
-        Step("fact.Mdot", {}, (Mdot,)),
-        Step("fact.Mdot_minus_2C", {}, (S,)),
-        Step("fact.skew.holds" if skew else "fact.skew.fails", {}, ()),
-    ]
+    steps = [section("fact")]
+    if matrices:
+        steps += [Step("fact.model", {}, ()), Step("fact.M", {}, (M,)), Step("fact.C", {}, (C,)),
+                  Step("fact.G", {}, (G,))]
+    Mdot = S = skew = None
+    if skew_symmetry:
+        n = len(q)
+        Mdot = tidy(sum((sp.diff(M, q[i]) * qd[i] for i in range(n)), sp.zeros(n, n)))
+        S = tidy(Mdot - 2 * C)
+        skew = all(vanishes(S[i, j] + S[j, i]) for i in range(n) for j in range(i, n))
+        steps += [Step("fact.Mdot", {}, (Mdot,)), Step("fact.Mdot_minus_2C", {}, (S,)),
+                  Step("fact.skew.holds" if skew else "fact.skew.fails", {}, ())]
     return Factorization(M, C, G, Mdot, S, skew, tuple(steps))

@@ -12,18 +12,22 @@ plus the Steps of the outward and inward iterations in the source document's ord
   O_{i-1}.
 
 The base accelerates upwards: v̇_0 = -gravity. The tool wrench (what the tool exerts on the
-environment, tool frame) starts the inward pass.
+environment, tool frame) starts the inward pass. Each pass has one function per convention
+(``_outward_modified`` / ``_outward_standard``, ``_inward_modified`` / ``_inward_standard``);
+:func:`newton_euler` runs the two in order.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 import sympy as sp
 
 from robodyn.solvers.unevaluated import cross, plus, times
-from robodyn.solvers.robots.kinematics import Kinematics, grouping_symbols, rotation, translation
+from robodyn.solvers.robots.dh import rotation, translation
+from robodyn.solvers.robots.kinematics import Kinematics
+from robodyn.solvers.robots.symbols import grouping_symbols
 from robodyn.solvers.exercise.model import Robot
 from robodyn.solvers.robots.simplify import combine_trig, readable
 from robodyn.solvers.steps import Step, section
@@ -73,98 +77,131 @@ def newton_euler(robot: Robot, kin: Kinematics, detailed: bool = True) -> Newton
     without it (big robots) only results are recorded and tidying waits until τ.
     """
     grouping = grouping_symbols(robot)
-    q, qd, qdd = robot.q, robot.qd, robot.qdd
+    qd, qdd = robot.qd, robot.qdd
 
     def tidy(v):
         if not detailed:
             # Expanding each term (and merging angle sums) keeps big robots' terms from
             # swelling into nested products; readable forms wait until tau.
             return sp.ImmutableMatrix(v.rows, v.cols, [combine_trig(e) for e in v])
-        return sp.ImmutableMatrix(v.rows, v.cols, [readable(e, q, qd, qdd, grouping) for e in v])
+        return sp.ImmutableMatrix(v.rows, v.cols, [readable(e, qd, qdd, grouping) for e in v])
 
     rec = _Recorder(tidy, detailed)
-    n_links = len(robot.links)
-    names = kin.names
-    tool = "e" if robot.tool is not None else str(n_links + 1)
+    tool = "e" if robot.tool is not None else str(len(robot.links) + 1)
     rec.steps.append(section("ne.outward"))
-    w, wd, vd = ZERO, ZERO, _vec(-robot.gravity)
-    for key, value in (("omega", w), ("omegadot", wd), ("vdot", vd),
+    for key, value in (("omega", ZERO), ("omegadot", ZERO), ("vdot", _vec(-robot.gravity)),
                        ("force", robot.tool_force), ("moment", robot.tool_moment)):
         rec.steps.append(Step(f"ne.initial.{key}", {"e": tool}, (value,)))
-    omega, omega_dot, v_dot, vc_dot, F_all, N_all = [], [], [], [], [], []
     standard = robot.convention == "standard"
-    prefix = "ne.std" if standard else "ne"
-    for k, link in enumerate(robot.links):
-        i, p = names[k], ("0" if k == 0 else names[k - 1])
-        labels = {"i": i, "p": p}
-        R = rotation(kin.link_T[k])
-        Rt = R.T
-        P = translation(kin.link_T[k])
-        q_d, q_dd = link.qd, link.qdd
-        kind = link.joint
-        if not standard:
-            if kind == "revolute":
-                w_new = rec(f"ne.outward.omega.{kind}", labels,
-                            plus(times(sp.Transpose(R), w), times(q_d, Z)), Rt * w + q_d * Z)
-                wd_new = rec(f"ne.outward.omegadot.{kind}", labels,
-                             plus(times(sp.Transpose(R), wd), cross(times(sp.Transpose(R), w), times(q_d, Z)),
-                                  times(q_dd, Z)),
-                             Rt * wd + (Rt * w).cross(q_d * Z) + q_dd * Z)
-                vd_new = rec(f"ne.outward.vdot.{kind}", labels,
-                             times(sp.Transpose(R), plus(cross(wd, P), cross(w, cross(w, P)), vd)),
-                             Rt * (wd.cross(P) + w.cross(w.cross(P)) + vd))
-            else:
-                w_new = rec(f"ne.outward.omega.{kind}", labels, times(sp.Transpose(R), w), Rt * w)
-                wd_new = rec(f"ne.outward.omegadot.{kind}", labels, times(sp.Transpose(R), wd), Rt * wd)
-                vd_new = rec(f"ne.outward.vdot.{kind}", labels,
-                             plus(times(sp.Transpose(R), plus(vd, cross(wd, P), cross(w, cross(w, P)))),
-                                  times(2, cross(w_new, times(q_d, Z))), times(q_dd, Z)),
-                             Rt * (vd + wd.cross(P) + w.cross(w.cross(P)))
-                             + 2 * w_new.cross(q_d * Z) + q_dd * Z)
-        else:
-            pstar = _vec(Rt * P)
-            if kind == "revolute":
-                w_new = rec(f"ne.std.outward.omega.{kind}", labels,
-                            times(sp.Transpose(R), plus(w, times(q_d, Z))), Rt * (w + q_d * Z))
-                wd_new = rec(f"ne.std.outward.omegadot.{kind}", labels,
-                             times(sp.Transpose(R), plus(wd, cross(w, times(q_d, Z)), times(q_dd, Z))),
-                             Rt * (wd + w.cross(q_d * Z) + q_dd * Z))
-                vd_new = rec(f"ne.std.outward.vdot.{kind}", labels,
-                             plus(cross(wd_new, pstar), cross(w_new, cross(w_new, pstar)),
-                                  times(sp.Transpose(R), vd)),
-                             wd_new.cross(pstar) + w_new.cross(w_new.cross(pstar)) + Rt * vd)
-            else:
-                w_new = rec(f"ne.std.outward.omega.{kind}", labels, times(sp.Transpose(R), w), Rt * w)
-                wd_new = rec(f"ne.std.outward.omegadot.{kind}", labels, times(sp.Transpose(R), wd), Rt * wd)
-                vd_new = rec(f"ne.std.outward.vdot.{kind}", labels,
-                             plus(times(sp.Transpose(R), plus(vd, times(q_dd, Z))), cross(wd_new, pstar),
-                                  times(2, cross(w_new, times(sp.Transpose(R), times(q_d, Z)))),
-                                  cross(w_new, cross(w_new, pstar))),
-                             Rt * (vd + q_dd * Z) + wd_new.cross(pstar)
-                             + 2 * w_new.cross(Rt * (q_d * Z)) + w_new.cross(w_new.cross(pstar)))
-        c = link.com
-        vc = rec(f"{prefix}.outward.vcdot", labels,
-                 plus(cross(wd_new, c), cross(w_new, cross(w_new, c)), vd_new),
-                 wd_new.cross(c) + w_new.cross(w_new.cross(c)) + vd_new)
-        I = link.inertia
-        F = rec(f"{prefix}.outward.force", labels, times(link.mass, vc), link.mass * vc)
-        N = rec(f"{prefix}.outward.moment", labels,
-                plus(times(I, wd_new), cross(w_new, times(I, w_new))),
-                I * wd_new + w_new.cross(I * w_new))
-        w, wd, vd = w_new, wd_new, vd_new
-        omega.append(w), omega_dot.append(wd), v_dot.append(vd), vc_dot.append(vc)
-        F_all.append(F), N_all.append(N)
-
+    outward = (_outward_standard if standard else _outward_modified)(robot, kin, rec)
     rec.steps.append(section("ne.inward"))
     inward = _inward_standard if standard else _inward_modified
-    f_all, n_all, tau = inward(robot, kin, rec, F_all, N_all, tool)
-    tau_vec = sp.ImmutableMatrix([readable(t, q, qd, qdd, grouping) for t in tau])
+    f_all, n_all, tau = inward(robot, kin, rec, outward.F, outward.N, tool)
+    tau_vec = sp.ImmutableMatrix([readable(t, qd, qdd, grouping) for t in tau])
     rec.steps.append(Step("ne.result", {}, (tau_vec,)))
-    return NewtonEuler(tau_vec, tuple(omega), tuple(omega_dot), tuple(v_dot), tuple(vc_dot),
-                       tuple(F_all), tuple(N_all), tuple(f_all), tuple(n_all), tuple(rec.steps))
+    return NewtonEuler(tau_vec, tuple(outward.omega), tuple(outward.omega_dot),
+                       tuple(outward.v_dot), tuple(outward.vc_dot), tuple(outward.F),
+                       tuple(outward.N), tuple(f_all), tuple(n_all), tuple(rec.steps))
 
 
-def _child_transform(robot: Robot, kin: Kinematics, k: int) -> sp.ImmutableMatrix:
+@dataclass
+class _Outward:
+    """The outward pass's terms per link, in link frames, as they are made."""
+
+    omega: list = field(default_factory=list)
+    omega_dot: list = field(default_factory=list)
+    v_dot: list = field(default_factory=list)
+    vc_dot: list = field(default_factory=list)
+    F: list = field(default_factory=list)
+    N: list = field(default_factory=list)
+
+    def link(self, rec: _Recorder, prefix: str, labels: dict, link, w, wd, vd) -> None:
+        """Record link ``link``'s ω, ω̇, v̇ and make v̇_C, F = m v̇_C, N = I ω̇ + ω × I ω."""
+        c, I = link.com, link.inertia
+        vc = rec(f"{prefix}.outward.vcdot", labels,
+                 plus(cross(wd, c), cross(w, cross(w, c)), vd),
+                 wd.cross(c) + w.cross(w.cross(c)) + vd)
+        F = rec(f"{prefix}.outward.force", labels, times(link.mass, vc), link.mass * vc)
+        N = rec(f"{prefix}.outward.moment", labels,
+                plus(times(I, wd), cross(w, times(I, w))), I * wd + w.cross(I * w))
+        for terms, value in ((self.omega, w), (self.omega_dot, wd), (self.v_dot, vd),
+                             (self.vc_dot, vc), (self.F, F), (self.N, N)):
+            terms.append(value)
+
+
+def _labels(kin: Kinematics, k: int) -> dict:
+    return {"i": kin.names[k], "p": "0" if k == 0 else kin.names[k - 1]}
+
+
+def _outward_modified(robot: Robot, kin: Kinematics, rec: _Recorder) -> _Outward:
+    """Craig: ω_{i+1} = R ω_i (+ θ̇ z), ω̇_{i+1}, v̇_{i+1} = R (ω̇ × p + ω × (ω × p) + v̇_i)
+    (+ 2 ω × ḋ z + d̈ z for a prismatic joint), R = R_{i+1}^i transposed, p = p_{i+1}^i."""
+    out = _Outward()
+    w, wd, vd = ZERO, ZERO, _vec(-robot.gravity)
+    for k, link in enumerate(robot.links):
+        labels, kind = _labels(kin, k), link.joint
+        R = rotation(kin.link_T[k])
+        Rt, P = R.T, translation(kin.link_T[k])
+        q_d, q_dd = link.qd, link.qdd
+        if kind == "revolute":
+            w_new = rec(f"ne.outward.omega.{kind}", labels,
+                        plus(times(sp.Transpose(R), w), times(q_d, Z)), Rt * w + q_d * Z)
+            wd_new = rec(f"ne.outward.omegadot.{kind}", labels,
+                         plus(times(sp.Transpose(R), wd), cross(times(sp.Transpose(R), w), times(q_d, Z)),
+                              times(q_dd, Z)),
+                         Rt * wd + (Rt * w).cross(q_d * Z) + q_dd * Z)
+            vd_new = rec(f"ne.outward.vdot.{kind}", labels,
+                         times(sp.Transpose(R), plus(cross(wd, P), cross(w, cross(w, P)), vd)),
+                         Rt * (wd.cross(P) + w.cross(w.cross(P)) + vd))
+        else:
+            w_new = rec(f"ne.outward.omega.{kind}", labels, times(sp.Transpose(R), w), Rt * w)
+            wd_new = rec(f"ne.outward.omegadot.{kind}", labels, times(sp.Transpose(R), wd), Rt * wd)
+            vd_new = rec(f"ne.outward.vdot.{kind}", labels,
+                         plus(times(sp.Transpose(R), plus(vd, cross(wd, P), cross(w, cross(w, P)))),
+                              times(2, cross(w_new, times(q_d, Z))), times(q_dd, Z)),
+                         Rt * (vd + wd.cross(P) + w.cross(w.cross(P)))
+                         + 2 * w_new.cross(q_d * Z) + q_dd * Z)
+        w, wd, vd = w_new, wd_new, vd_new
+        out.link(rec, "ne", labels, link, w, wd, vd)
+    return out
+
+
+def _outward_standard(robot: Robot, kin: Kinematics, rec: _Recorder) -> _Outward:
+    """Luh-Walker-Paul: ω_i = Rᵀ (ω_{i-1} + θ̇ z), v̇_i = ω̇_i × p* + ω_i × (ω_i × p*) + Rᵀ v̇_{i-1}
+    (prismatic: + Rᵀ d̈ z + 2 ω_i × Rᵀ ḋ z), p*_i = O_i - O_{i-1} in frame i."""
+    out = _Outward()
+    w, wd, vd = ZERO, ZERO, _vec(-robot.gravity)
+    for k, link in enumerate(robot.links):
+        labels, kind = _labels(kin, k), link.joint
+        R = rotation(kin.link_T[k])
+        Rt, P = R.T, translation(kin.link_T[k])
+        q_d, q_dd = link.qd, link.qdd
+        pstar = _vec(Rt * P)
+        if kind == "revolute":
+            w_new = rec(f"ne.std.outward.omega.{kind}", labels,
+                        times(sp.Transpose(R), plus(w, times(q_d, Z))), Rt * (w + q_d * Z))
+            wd_new = rec(f"ne.std.outward.omegadot.{kind}", labels,
+                         times(sp.Transpose(R), plus(wd, cross(w, times(q_d, Z)), times(q_dd, Z))),
+                         Rt * (wd + w.cross(q_d * Z) + q_dd * Z))
+            vd_new = rec(f"ne.std.outward.vdot.{kind}", labels,
+                         plus(cross(wd_new, pstar), cross(w_new, cross(w_new, pstar)),
+                              times(sp.Transpose(R), vd)),
+                         wd_new.cross(pstar) + w_new.cross(w_new.cross(pstar)) + Rt * vd)
+        else:
+            w_new = rec(f"ne.std.outward.omega.{kind}", labels, times(sp.Transpose(R), w), Rt * w)
+            wd_new = rec(f"ne.std.outward.omegadot.{kind}", labels, times(sp.Transpose(R), wd), Rt * wd)
+            vd_new = rec(f"ne.std.outward.vdot.{kind}", labels,
+                         plus(times(sp.Transpose(R), plus(vd, times(q_dd, Z))), cross(wd_new, pstar),
+                              times(2, cross(w_new, times(sp.Transpose(R), times(q_d, Z)))),
+                              cross(w_new, cross(w_new, pstar))),
+                         Rt * (vd + q_dd * Z) + wd_new.cross(pstar)
+                         + 2 * w_new.cross(Rt * (q_d * Z)) + w_new.cross(w_new.cross(pstar)))
+        w, wd, vd = w_new, wd_new, vd_new
+        out.link(rec, "ne.std", labels, link, w, wd, vd)
+    return out
+
+
+def _child_transform(kin: Kinematics, k: int) -> sp.ImmutableMatrix:
     """T_{i+1}^i for link index k (the tool's, or identity past the last link)."""
     if k + 1 < len(kin.link_T):
         return kin.link_T[k + 1]
@@ -182,7 +219,7 @@ def _inward_modified(robot, kin, rec, F_all, N_all, tool):
         i = names[k]
         child = tool if k == n_links - 1 else names[k + 1]
         labels = {"i": i, "c": child}
-        Tc = _child_transform(robot, kin, k)
+        Tc = _child_transform(kin, k)
         R, P = rotation(Tc), translation(Tc)
         f = rec("ne.inward.force", labels, plus(times(R, f_child), F_all[k]), R * f_child + F_all[k])
         needs_moment = link.joint == "revolute" or k > 0
@@ -211,7 +248,7 @@ def _inward_standard(robot, kin, rec, F_all, N_all, tool):
     n_links = len(robot.links)
     names = kin.names
     # The tool wrench seen in frame N, moment about O_N.
-    Te = _child_transform(robot, kin, n_links - 1)
+    Te = _child_transform(kin, n_links - 1)
     Re, Pe = rotation(Te), translation(Te)
     f_child = rec("ne.std.inward.tool_force", {"e": tool, "i": names[n_links - 1]},
                   times(Re, robot.tool_force), Re * robot.tool_force)

@@ -213,12 +213,12 @@ def _split(term: sp.Expr, motion: frozenset) -> tuple[sp.Expr, sp.Expr]:
     return sp.Mul(*monomial), sp.Mul(*coefficient)
 
 
-def readable(expr: sp.Expr, q: Sequence[sp.Symbol] = (), qd: Sequence[sp.Symbol] = (),
-             qdd: Sequence[sp.Symbol] = (), grouping: Iterable[sp.Symbol] = ()) -> sp.Expr:
+def readable(expr: sp.Expr, qd: Sequence[sp.Symbol] = (), qdd: Sequence[sp.Symbol] = (),
+             grouping: Iterable[sp.Symbol] = ()) -> sp.Expr:
     """``expr`` collected by q̈_j, then q̇_j q̇_k, then the rest, each coefficient simplified.
 
-    ``q`` is accepted for symmetry with the other helpers (the angles are found from the
-    expression itself). Terms are returned as one ``Add``; the printer orders them.
+    The angles need not be given: they are found from the expression itself. Terms are
+    returned as one ``Add``; the printer orders them.
     """
     motion = frozenset(qd) | frozenset(qdd)
     expr = sp.expand(as_sympy(expr))
@@ -231,13 +231,13 @@ def readable(expr: sp.Expr, q: Sequence[sp.Symbol] = (), qd: Sequence[sp.Symbol]
                     for monomial, coefficients in collected.items()])
 
 
-def readable_matrix(matrix: sp.MatrixBase, q: Sequence[sp.Symbol] = (),
-                    qd: Sequence[sp.Symbol] = (), qdd: Sequence[sp.Symbol] = (),
+def readable_matrix(matrix: sp.MatrixBase, qd: Sequence[sp.Symbol] = (),
+                    qdd: Sequence[sp.Symbol] = (),
                     grouping: Iterable[sp.Symbol] = ()) -> sp.ImmutableMatrix:
     """:func:`readable` applied entry by entry; returns an ``ImmutableMatrix``."""
     grouping = tuple(grouping)
     return sp.ImmutableMatrix(matrix.rows, matrix.cols,
-                              [readable(e, q, qd, qdd, grouping) for e in matrix])
+                              [readable(e, qd, qdd, grouping) for e in matrix])
 
 
 def _canonical(expr: sp.Expr) -> sp.Expr:

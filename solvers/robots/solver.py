@@ -11,26 +11,54 @@ in the source document's order; ``notes`` (methods agree, skew-symmetry).
 
 from __future__ import annotations
 
+from dataclasses import dataclass, fields
+from typing import Protocol
+
 import sympy as sp
 
-from robodyn.solvers.robots.euler_lagrange import euler_lagrange
-from robodyn.solvers.robots.matrix_form import factorize
-from robodyn.solvers.robots.kinematics import forward_kinematics, grouping_symbols, kinematics_steps
 from robodyn.solvers.exercise.model import Exercise, RobotProblem
+from robodyn.solvers.robots.euler_lagrange import energies, lagrange_equations
+from robodyn.solvers.robots.kinematics import forward_kinematics, kinematics_steps
+from robodyn.solvers.robots.matrix_form import factorize
 from robodyn.solvers.robots.newton_euler import newton_euler
 from robodyn.solvers.robots.simplify import readable, readable_matrix, vanishes
-from robodyn.solvers.steps import Note, Solution
+from robodyn.solvers.robots.symbols import by_name, grouping_symbols, substitute
+from robodyn.solvers.steps import Note, Solution, Step
 
-__all__ = ["solve_robot", "DETAILED_MAX_JOINTS", "FORMS"]
+__all__ = ["solve_robot", "DETAILED_MAX_JOINTS", "FORMS", "Wanted", "InverseDynamics"]
 
 DETAILED_MAX_JOINTS = 4   # beyond this, steps record results only (no substituted forms)
 
-
-def _dynamics_wanted(want: set[str]) -> bool:
-    return bool(want & {"dynamics", "matrices", "skew_symmetry"})
-
-
 FORMS = ("auto", "readable", "cse")
+
+
+@dataclass(frozen=True)
+class Wanted:
+    """Which sections an exercise's ``want`` asks for; each is produced (or not) at its source."""
+
+    kinematics: bool
+    jacobians: bool
+    energies: bool
+    dynamics: bool
+    matrices: bool
+    skew_symmetry: bool
+
+    @classmethod
+    def of(cls, want) -> "Wanted":
+        return cls(*(f.name in want for f in fields(cls)))
+
+    @property
+    def tau(self) -> bool:
+        """Whether τ is needed: for itself, for M, C, G or for the skew-symmetry."""
+        return self.dynamics or self.matrices or self.skew_symmetry
+
+
+class InverseDynamics(Protocol):
+    """What both methods give (:class:`~robodyn.solvers.robots.newton_euler.NewtonEuler`,
+    :class:`~robodyn.solvers.robots.euler_lagrange.EulerLagrange`): τ and its steps."""
+
+    tau: sp.ImmutableMatrix
+    steps: tuple[Step, ...]
 
 
 def solve_robot(exercise: Exercise, form: str = "auto") -> Solution:
@@ -45,72 +73,55 @@ def solve_robot(exercise: Exercise, form: str = "auto") -> Solution:
         raise TypeError("solve_robot needs a RobotProblem")
     if form not in FORMS:
         raise ValueError(f"form must be one of {FORMS}")
-    robot, want, method = problem.robot, set(problem.want), problem.method
+    robot, wanted, method = problem.robot, Wanted.of(problem.want), problem.method
     n = len(robot.links)
     if form == "cse" or (form == "auto" and n > DETAILED_MAX_JOINTS):
-        return _solve_cse(exercise, robot, want)
+        return _solve_cse(exercise, robot, wanted)
     detailed = n <= DETAILED_MAX_JOINTS
-    grouping = grouping_symbols(robot)
     kin = forward_kinematics(robot)
     results, steps, notes = {}, [], []
 
-    if want & {"kinematics", "jacobians"}:
-        kin_steps = kinematics_steps(robot, kin, jacobians="jacobians" in want, detailed=detailed)
-        if "kinematics" not in want:
-            kin_steps = [s for s in kin_steps if not s.key.startswith(("kin.link", "kin.compose",
-                                                                       "kin.dh", "kin.done"))
-                         and s.key != "section.robot.kinematics"]
-        steps += kin_steps
-    if "kinematics" in want:
-        results["T"] = dict(zip(kin.names, kin.link_T))
-        results["T0"] = dict(zip(kin.names, kin.T0))
-        results["com0"] = dict(zip(kin.names, kin.com0))
-    if "jacobians" in want:
-        results["Jv"] = dict(zip(kin.names, kin.Jv))
-        results["Jw"] = dict(zip(kin.names, kin.Jw))
-        results["Jw_link"] = dict(zip(kin.names, kin.Jw_link))
+    steps += kinematics_steps(robot, kin, kinematics=wanted.kinematics,
+                              jacobians=wanted.jacobians, detailed=detailed)
+    results.update(_kinematics_results(kin, wanted.kinematics, wanted.jacobians))
 
-    dynamics = _dynamics_wanted(want)
-    use_ne = method in ("newton-euler", "both") and dynamics
-    use_el = method in ("euler-lagrange", "both") and dynamics
+    use_ne = method in ("newton-euler", "both") and wanted.tau
+    use_el = method in ("euler-lagrange", "both") and wanted.tau
     # The other method is computed too (quietly) when cheap, so that methods_agree is known.
-    check = detailed and dynamics
+    check = detailed and wanted.tau
     ne = newton_euler(robot, kin, detailed=detailed and use_ne) if use_ne or check else None
-    el = (euler_lagrange(robot, kin, detailed=detailed)
-          if use_el or check or "energies" in want else None)
+    found = (energies(robot, kin, detailed=detailed)
+             if use_el or check or wanted.energies else None)
+    el_tau, el_steps = (lagrange_equations(robot, kin, found, detailed=detailed)
+                        if found is not None and wanted.tau else (None, ()))
     if use_ne:
         steps += ne.steps
+    if use_el or wanted.energies:
+        steps += found.steps
     if use_el:
-        steps += el.steps
-    elif "energies" in want:
-        steps += [s for s in el.steps
-                  if s.key.startswith(("section.el.kinetic", "section.el.potential",
-                                       "el.kinetic", "el.potential", "el.lagrangian"))]
-    if "energies" in want and el is not None:
-        results["kinetic_energy"] = el.kinetic_energy
-        results["potential_energy"] = el.potential_energy
-        results["lagrangian"] = el.lagrangian
+        steps += el_steps
+    if wanted.energies:
+        results["kinetic_energy"] = found.kinetic_energy
+        results["potential_energy"] = found.potential_energy
+        results["lagrangian"] = found.lagrangian
 
-    if dynamics:
-        tau = ne.tau if use_ne else el.tau
-        if "dynamics" in want:
+    if wanted.tau:
+        tau = ne.tau if use_ne else el_tau
+        if wanted.dynamics:
             results["tau"] = tau
-        if ne is not None and el is not None:
-            agree = all(vanishes(a - b) for a, b in zip(ne.tau, el.tau))
+        if ne is not None and el_tau is not None:
+            agree = all(vanishes(a - b) for a, b in zip(ne.tau, el_tau))
             results["methods_agree"] = agree
             notes.append(Note("note.methods_agree" if agree else "note.methods_differ"))
-        if want & {"matrices", "skew_symmetry"}:
-            fact = factorize(robot, tau, el.M if use_el else None, grouping)
-            if "matrices" in want:
+        if wanted.matrices or wanted.skew_symmetry:
+            fact = factorize(robot, tau, found.M if use_el else None, grouping_symbols(robot),
+                             matrices=wanted.matrices, skew_symmetry=wanted.skew_symmetry)
+            steps += fact.steps
+            if wanted.matrices:
                 results.update(M=fact.M, C=fact.C, G=fact.G)
-                steps += [s for s in fact.steps if s.key in ("section.fact", "fact.model", "fact.M",
-                                                             "fact.C", "fact.G")]
-            if "skew_symmetry" in want:
+            if wanted.skew_symmetry:
                 results.update(Mdot=fact.Mdot, Mdot_minus_2C=fact.Mdot_minus_2C,
                                skew_symmetric=fact.skew_symmetric)
-                if "matrices" not in want:
-                    steps.append(fact.steps[0])
-                steps += [s for s in fact.steps if s.key.startswith(("fact.Mdot", "fact.skew"))]
                 notes.append(Note("note.skew_symmetric" if fact.skew_symmetric
                                   else "note.not_skew_symmetric"))
 
@@ -118,38 +129,49 @@ def solve_robot(exercise: Exercise, form: str = "auto") -> Solution:
     return Solution(exercise, results, tuple(steps), numeric, tuple(notes))
 
 
-def _solve_cse(exercise: Exercise, robot, want: set[str]) -> Solution:
+def _kinematics_results(kin, kinematics: bool, jacobians: bool) -> dict:
+    """T, T0, com0 (kinematics) and Jv, Jw, Jw_link (jacobians), keyed by frame name."""
+    results = {}
+    if kinematics:
+        results["T"] = dict(zip(kin.names, kin.link_T))
+        results["T0"] = dict(zip(kin.names, kin.T0))
+        results["com0"] = dict(zip(kin.names, kin.com0))
+    if jacobians:
+        results["Jv"] = dict(zip(kin.names, kin.Jv))
+        results["Jw"] = dict(zip(kin.names, kin.Jw))
+        results["Jw_link"] = dict(zip(kin.names, kin.Jw_link))
+    return results
+
+
+def _solve_cse(exercise: Exercise, robot, wanted: Wanted) -> Solution:
     """Kinematics as usual (results only), dynamics in CSE form from the fast path."""
     from robodyn.solvers.robots.cse.steps import cse_results
 
     results, steps = {}, []
-    if want & {"kinematics", "jacobians"}:
+    if wanted.kinematics:
         kin = forward_kinematics(robot)
-        steps += [s for s in kinematics_steps(robot, kin, jacobians=False, detailed=False)
-                  if "kinematics" in want]
-        if "kinematics" in want:
-            results["T"] = dict(zip(kin.names, kin.link_T))
-            results["T0"] = dict(zip(kin.names, kin.T0))
-            results["com0"] = dict(zip(kin.names, kin.com0))
-    dynamic, dynamic_steps, notes, numeric = cse_results(robot, exercise.problem.values, want)
+        steps += kinematics_steps(robot, kin, jacobians=False, detailed=False)
+        results.update(_kinematics_results(kin, kinematics=True, jacobians=False))
+    dynamic, dynamic_steps, notes, numeric = cse_results(robot, exercise.problem.values,
+                                                         tau=wanted.dynamics,
+                                                         matrices=wanted.matrices)
     results.update(dynamic)
     return Solution(exercise, results, tuple(steps + dynamic_steps), numeric, tuple(notes))
 
 
 def _numeric(results: dict, values, robot) -> dict:
     """``results`` with ``values`` substituted (matched by symbol name), in readable form."""
-    by_name = {getattr(k, "name", str(k)): v for k, v in values.items()}
-    q, qd, qdd = robot.q, robot.qd, robot.qdd
+    named = by_name(values)
+    qd, qdd = robot.qd, robot.qdd
 
-    def substitute(x):
+    def put(x):
         if isinstance(x, bool):
             return x
         if isinstance(x, dict):
-            return {k: substitute(v) for k, v in x.items()}
-        mapping = {s: by_name[s.name] for s in x.free_symbols if s.name in by_name}
-        x = x.xreplace(mapping)
+            return {k: put(v) for k, v in x.items()}
+        x = substitute(x, named)
         if isinstance(x, sp.MatrixBase):
-            return readable_matrix(x, q, qd, qdd)
-        return readable(x, q, qd, qdd)
+            return readable_matrix(x, qd, qdd)
+        return readable(x, qd, qdd)
 
-    return {key: substitute(value) for key, value in results.items()}
+    return {key: put(value) for key, value in results.items()}

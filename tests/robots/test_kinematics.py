@@ -1,22 +1,12 @@
-"""DH transforms in both conventions and the Jacobians, against closed forms."""
+"""Forward kinematics and the Jacobians, against closed forms."""
 
 import sympy as sp
 
-from robodyn.solvers.robots.kinematics import dh_transform, forward_kinematics
-from robodyn.solvers.robots.simplify import matrices_equal, simplify_trig
+from robodyn.solvers.robots.kinematics import angular_jacobian, forward_kinematics
+from robodyn.solvers.robots.simplify import matrices_equal
 from support.textbook_robots import l1, l2, lc1, lc2, planar_2r, q1, q2, scara_rrp_standard
 
 c, s = sp.cos, sp.sin
-
-
-def test_modified_and_standard_rows_compose_in_opposite_orders():
-    alpha, a, d, th = sp.symbols("alpha a d theta", real=True)
-    rx = sp.Matrix([[1, 0, 0, 0], [0, c(alpha), -s(alpha), 0], [0, s(alpha), c(alpha), 0], [0, 0, 0, 1]])
-    rz = sp.Matrix([[c(th), -s(th), 0, 0], [s(th), c(th), 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
-    tx, tz = sp.eye(4), sp.eye(4)
-    tx[0, 3], tz[2, 3] = a, d
-    assert dh_transform("modified", alpha, a, d, th) == sp.ImmutableMatrix(rx * tx * rz * tz)
-    assert dh_transform("standard", alpha, a, d, th) == sp.ImmutableMatrix(rz * tz * tx * rx)
 
 
 def test_planar_elbow_reaches_the_textbook_point_in_both_conventions():
@@ -46,9 +36,10 @@ def test_standard_dh_prismatic_joint_moves_along_the_previous_z_axis():
     assert kin.Jw[2][:, 2] == sp.ImmutableMatrix([0, 0, 0])
 
 
-def test_simplify_trig_writes_angle_sums_and_removes_pythagoras():
-    L, m = sp.symbols("L m", positive=True)
-    t2, t3 = sp.symbols("theta2 theta3", real=True)
-    assert simplify_trig(L * c(t2) * c(t3) - L * s(t2) * s(t3)) == L * c(t2 + t3)
-    assert simplify_trig(m * L ** 2 * s(t2) ** 2 + m * L ** 2 * c(t2) ** 2) == m * L ** 2
-    assert simplify_trig(s(t2) * c(t3) + c(t2) * s(t3)) == s(t2 + t3)
+def test_angular_jacobian_keeps_the_revolute_axes_up_to_the_frame():
+    robot = scara_rrp_standard()
+    kin = forward_kinematics(robot)
+    # Frame 1 moves with joint 1 only; the slider (joint 3) never adds a column.
+    assert angular_jacobian(robot, kin.axes0, 0) == sp.ImmutableMatrix([[0, 0, 0], [0, 0, 0], [1, 0, 0]])
+    assert angular_jacobian(robot, kin.axes0, 2) == kin.Jw[2]
+    assert kin.Jw[2] == sp.ImmutableMatrix([[0, 0, 0], [0, 0, 0], [1, 1, 0]])

@@ -13,6 +13,7 @@ import sympy as sp
 from robodyn.solvers.robots.cse.program import CSEBlock
 from robodyn.solvers.robots.cse.model import fast_model
 from robodyn.solvers.exercise.model import Robot
+from robodyn.solvers.robots.symbols import robot_symbols
 from robodyn.solvers.steps import Note, Step, section
 
 __all__ = ["QUANTITIES", "cse_results"]
@@ -20,16 +21,16 @@ __all__ = ["QUANTITIES", "cse_results"]
 QUANTITIES = ("tau", "M", "C", "G")
 
 
-def cse_results(robot: Robot, values, want: set[str]) -> tuple[dict, list[Step], list[Note], dict]:
-    """(results, steps, notes, numeric) of the CSE form for what ``want`` asks for."""
-    quantities = [q for q in QUANTITIES
-                  if (q == "tau" and "dynamics" in want) or (q != "tau" and "matrices" in want)]
+def cse_results(robot: Robot, values, tau: bool, matrices: bool
+                ) -> tuple[dict, list[Step], list[Note], dict]:
+    """(results, steps, notes, numeric) of the CSE form: τ if ``tau``, M, C, G if ``matrices``."""
+    quantities = [q for q in QUANTITIES if (tau if q == "tau" else matrices)]
     symbolic = fast_model(robot)
     results: dict = {}
     steps: list[Step] = [section("fast.cse")]
     cse: dict = {}
     for quantity in quantities:
-        block = _renamed(getattr(symbolic, quantity), _free_names(robot))
+        block = _renamed(getattr(symbolic, quantity), {s.name for s in robot_symbols(robot)})
         results[quantity] = block.expanded()
         cse[quantity] = {"temporaries": list(block.assignments), "outputs": block.outputs}
         steps.append(Step(f"fast.block.{quantity}", labels={"quantity": quantity},
@@ -40,14 +41,6 @@ def cse_results(robot: Robot, values, want: set[str]) -> tuple[dict, list[Step],
         baked = fast_model(robot, values)
         numeric = {quantity: getattr(baked, quantity).expanded() for quantity in quantities}
     return results, steps, [Note("note.cse_form")], numeric
-
-
-def _free_names(robot: Robot) -> set[str]:
-    names = {q.name for q in robot.q + robot.qd + robot.qdd}
-    for link in robot.links:
-        for part in (link.alpha, link.a, link.d, link.theta, link.mass, link.com, link.inertia):
-            names |= {symbol.name for symbol in getattr(part, "free_symbols", ())}
-    return names | {symbol.name for symbol in robot.gravity.free_symbols}
 
 
 def _renamed(block: CSEBlock, taken: set[str]) -> CSEBlock:
