@@ -54,3 +54,20 @@ def test_matrix_form_reproduces_tau():
     fact = factorize(robot, tau)
     qd, qdd = sp.Matrix(robot.qd), sp.Matrix(robot.qdd)
     assert matrices_equal(tau, fact.M * qdd + fact.C * qd + fact.G)
+
+
+def test_factorize_makes_only_the_sections_asked_for():
+    robot = planar_2r("modified")
+    tau = newton_euler(robot, forward_kinematics(robot), detailed=False).tau
+    only_matrices = factorize(robot, tau, skew_symmetry=False)
+    assert [s.key for s in only_matrices.steps] == ["section.fact", "fact.model", "fact.M",
+                                                    "fact.C", "fact.G"]
+    assert only_matrices.Mdot is None and only_matrices.skew_symmetric is None
+    only_skew = factorize(robot, tau, matrices=False)
+    assert [s.key for s in only_skew.steps] == ["section.fact", "fact.Mdot",
+                                                "fact.Mdot_minus_2C", "fact.skew.holds"]
+    assert only_skew.skew_symmetric is True
+    # M, C, G are the same whichever sections are recorded.
+    assert only_skew.C == only_matrices.C and only_skew.G == only_matrices.G
+    h = -m2 * l1 * lc2 * sp.sin(q2)
+    assert vanishes(only_skew.Mdot[0, 1] - h * R("theta2_dot"))
