@@ -115,7 +115,7 @@ class _Outward:
     F: list = field(default_factory=list)
     N: list = field(default_factory=list)
 
-    def link(self, rec: _Recorder, prefix: str, labels: dict, link, w, wd, vd) -> None:
+    def record(self, rec: _Recorder, prefix: str, labels: dict, link, w, wd, vd) -> None:
         """Record link ``link``'s ω, ω̇, v̇ and make v̇_C, F = m v̇_C, N = I ω̇ + ω × I ω."""
         c, I = link.com, link.inertia
         vc = rec(f"{prefix}.outward.vcdot", labels,
@@ -162,7 +162,7 @@ def _outward_modified(robot: Robot, kin: Kinematics, rec: _Recorder) -> _Outward
                          Rt * (vd + wd.cross(P) + w.cross(w.cross(P)))
                          + 2 * w_new.cross(q_d * Z) + q_dd * Z)
         w, wd, vd = w_new, wd_new, vd_new
-        out.link(rec, "ne", labels, link, w, wd, vd)
+        out.record(rec, "ne", labels, link, w, wd, vd)
     return out
 
 
@@ -197,7 +197,7 @@ def _outward_standard(robot: Robot, kin: Kinematics, rec: _Recorder) -> _Outward
                          Rt * (vd + q_dd * Z) + wd_new.cross(pstar)
                          + 2 * w_new.cross(Rt * (q_d * Z)) + w_new.cross(w_new.cross(pstar)))
         w, wd, vd = w_new, wd_new, vd_new
-        out.link(rec, "ne.std", labels, link, w, wd, vd)
+        out.record(rec, "ne.std", labels, link, w, wd, vd)
     return out
 
 

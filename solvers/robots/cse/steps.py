@@ -29,8 +29,9 @@ def cse_results(robot: Robot, values, tau: bool, matrices: bool
     results: dict = {}
     steps: list[Step] = [section("fast.cse")]
     cse: dict = {}
+    taken = {symbol.name for symbol in robot_symbols(robot)}
     for quantity in quantities:
-        block = _renamed(getattr(symbolic, quantity), {s.name for s in robot_symbols(robot)})
+        block = _renamed(getattr(symbolic, quantity), taken)
         results[quantity] = block.expanded()
         cse[quantity] = {"temporaries": list(block.assignments), "outputs": block.outputs}
         steps.append(Step(f"fast.block.{quantity}", labels={"quantity": quantity},
