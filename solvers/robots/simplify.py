@@ -9,7 +9,7 @@ Out:
   the result, and factors each coefficient by "mass-like" symbols so shared factors such
   as ``m3 (L3 + l3)`` stay visible -- never one giant expanded sum;
 - :func:`vanishes` decides exactly whether a trig polynomial is zero (methods agree,
-  skew-symmetry), by reducing it modulo ``sin² + cos² = 1``.
+  skew-symmetry): the one test of :mod:`robodyn.solvers.expressions.trig`, re-exported.
 
 Only ``expand``, ``collect``, hashed pair merges (angle sums, s² + c² = 1) and ``factor`` on small coefficients are used (no
 ``simplify`` on big expressions), and coefficient simplification is cached.
@@ -23,6 +23,7 @@ from typing import Iterable, Sequence
 import sympy as sp
 
 from robodyn.solvers.expressions.numbers import as_sympy
+from robodyn.solvers.expressions.trig import vanishes  # the one exact zero test, re-exported
 
 __all__ = ["readable", "readable_matrix", "simplify_trig", "combine_trig", "vanishes",
            "matrices_equal"]
@@ -238,39 +239,6 @@ def readable_matrix(matrix: sp.MatrixBase, q: Sequence[sp.Symbol] = (),
     grouping = tuple(grouping)
     return sp.ImmutableMatrix(matrix.rows, matrix.cols,
                               [readable(e, q, qd, qdd, grouping) for e in matrix])
-
-
-def _canonical(expr: sp.Expr) -> sp.Expr:
-    """Expand trig sums into single angles and reduce modulo sin² + cos² = 1 (sin degree ≤ 1)."""
-    expr = sp.expand(sp.expand_trig(sp.expand(expr)))
-    args = sorted({a.args[0] for a in _trig_atoms(expr)}, key=sp.default_sort_key)
-    if not args:
-        return expr
-    sines = {x: sp.Dummy(f"s_{i}") for i, x in enumerate(args)}
-    cosines = {x: sp.Dummy(f"c_{i}") for i, x in enumerate(args)}
-    replacements = {sp.sin(x): sines[x] for x in args}
-    replacements.update({sp.cos(x): cosines[x] for x in args})
-    expr = sp.expand(expr.xreplace(replacements))
-    reduced = []
-    for term in sp.Add.make_args(expr):
-        powers = term.as_powers_dict()
-        factor = term
-        for x, s in sines.items():
-            e = powers.get(s, 0)
-            if e >= 2:
-                factor = factor / s ** (e - e % 2) * (1 - cosines[x] ** 2) ** (e // 2)
-        reduced.append(factor)
-    return sp.expand(sp.Add(*reduced))
-
-
-def vanishes(expr: sp.Expr) -> bool:
-    """True when ``expr`` is identically zero as a trig polynomial of independent angles.
-
-    Exact: after expanding angle sums, the monomials with sin degree ≤ 1 are independent.
-    (Angles must be independent symbols, as joint variables are; constant angles have
-    already evaluated to numbers.)
-    """
-    return _canonical(expr) == 0
 
 
 def matrices_equal(a: sp.MatrixBase, b: sp.MatrixBase) -> bool:
