@@ -1,7 +1,7 @@
 r"""Solution -> format-neutral blocks: headings, sentences, equations (LaTeX rows), texts.
 
 In: a :class:`~robodyn.solvers.steps.Solution` and the language's :class:`Catalog` (general
-formulas from ``templates/formulas/*.yaml``, prose from ``templates/i18n/<lang>/*.yaml``).
+formulas and prose of :mod:`robodyn.templates.messages`, the one catalog).
 Out: a list of :class:`Block` per exercise. Sentences keep their ``$...$`` math; equations
 are the rows of an ``aligned`` chain ``lhs &= rhs \\ &= form_1 \\ ... &= result``, already
 broken to the page width. Each format then turns blocks into its own markup.
@@ -11,14 +11,12 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Mapping
 
-import jinja2
 import sympy as sp
-import yaml
 
 from robodyn.solvers.exercise.model import Text
+from robodyn.templates import messages
 from robodyn.templates.notation import LatexPrinter, joint_indices, latex, symbol_parts
 from robodyn.templates.inline import sanitize_math
 from robodyn.templates.layout import TEXT_WIDTH, EntryNamer, break_form, latex_width
@@ -26,7 +24,7 @@ from robodyn.templates.layout import TEXT_WIDTH, EntryNamer, break_form, latex_w
 __all__ = ["Catalog", "catalog", "Block", "Chain", "exercise_joints", "solution_blocks",
            "fill", "missing_prose"]
 
-TEMPLATES = Path(__file__).resolve().parent
+TEMPLATES = messages.TEMPLATES
 
 
 @dataclass(frozen=True)
@@ -41,49 +39,25 @@ class Catalog:
     document: Mapping[str, str]
 
 
-def _merged(folder: Path) -> dict[str, Any]:
-    merged: dict[str, Any] = {}
-    for path in sorted(folder.glob("*.yaml")):
-        with path.open(encoding="utf-8") as handle:
-            content = yaml.safe_load(handle) or {}
-        for key, value in content.items():
-            if isinstance(value, dict) and isinstance(merged.get(key), dict):
-                merged[key] = {**merged[key], **value}
-            else:
-                merged[key] = value
-    return merged
-
-
 @functools.lru_cache(maxsize=4)
 def catalog(lang: str) -> Catalog:
-    """The formulas and the ``lang`` prose (``es`` or ``en``)."""
-    prose = _merged(TEMPLATES / "i18n" / lang)
-    return Catalog(lang=lang, formulas=_merged(TEMPLATES / "formulas"),
+    """The formulas and the ``lang`` prose (``es`` or ``en``), from :mod:`templates.messages`."""
+    prose = messages.catalog(lang)
+    return Catalog(lang=lang, formulas=messages.formulas(),
                    sections=prose.get("sections", {}), steps=prose.get("steps", {}),
                    notes=prose.get("notes", {}), document=prose.get("document", {}))
 
 
-_FILLER = jinja2.Environment(variable_start_string="<<", variable_end_string=">>",
-                             block_start_string="<%", block_end_string="%>",
-                             comment_start_string="<#", comment_end_string="#>",
-                             undefined=jinja2.StrictUndefined, autoescape=False)
-
-
-@functools.lru_cache(maxsize=1024)
-def _compiled(template: str) -> jinja2.Template:
-    return _FILLER.from_string(template)
-
-
 def fill(template: str, values: Mapping[str, Any], *, joints=None) -> str:
-    """Fill ``<<name>>`` placeholders; sympy values print as LaTeX, strings are sanitised
-    (frame names come from exercise files)."""
+    """Fill ``<<name>>`` placeholders (:func:`templates.messages.fill`); sympy values print
+    as LaTeX, strings are sanitised (frame names come from exercise files)."""
     def shown(value):
         if isinstance(value, sp.Basic):
             return latex(value, joints=joints)
         if isinstance(value, str):
             return sanitize_math(value)
         return value
-    return _compiled(template).render({k: shown(v) for k, v in values.items()})
+    return messages.fill(template, {k: shown(v) for k, v in values.items()})
 
 
 @dataclass(frozen=True)
