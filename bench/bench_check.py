@@ -20,7 +20,8 @@ from pathlib import Path
 import sympy as sp
 import yaml
 
-from robodyn.solvers.checking.check import check_batch, load_keys, resolve
+from robodyn.solvers.checking import check_batch, load_keys
+from robodyn.solvers.checking.targets import resolve
 from robodyn.templates.notation import latex
 
 EXERCISES = Path(__file__).resolve().parent.parent / "exercises" / "unidad05"

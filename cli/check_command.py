@@ -2,7 +2,9 @@
 
 Thin: read the options, solve the keys once, run the batch, print a table (or JSON),
 write the gradebook and the feedback documents. Exit 0 when the run completed, whatever
-the grades; 2 for unusable arguments (no answers, no key, an unreadable key file).
+the grades (a file that cannot be graded is reported, the others are graded); 2 for
+unusable arguments (no answers, no key, an unreadable key file, an output that would
+destroy something); 3 when ``--timeout`` runs out.
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ class CheckFormat(str, Enum):
     json = "json"
 
 
+DEFAULT_TIMEOUT = 600.0   # seconds for the whole command (--timeout)
 _VERDICT_STYLE = {"correct": "green", "partial": "yellow", "incorrect": "red", "invalid": "magenta"}
 
 
@@ -44,31 +47,37 @@ def register(app: typer.Typer) -> None:
         format: Annotated[CheckFormat, typer.Option("--format", "-f", help="table: a table on the terminal; json: the JSON contract.")] = CheckFormat.table,
         jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", min=1, help="Processes checking files at once (default: the number of CPUs).")] = None,
         lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the feedback.")] = Language.es,
+        timeout: Annotated[float, typer.Option("--timeout", min=0, help="Stop after this many seconds (0: no limit) with one message naming what was running; exit 3.")] = DEFAULT_TIMEOUT,
     ) -> None:
         """Check students' answers: a verdict per item, feedback naming the mistake, a gradebook."""
-        from robodyn.solvers.checking.answers import answer_files
-        from robodyn.solvers.checking.check import Settings, check_batch, key_files, load_keys
-        from robodyn.solvers.checking.report import report_to_data, write_feedback, write_gradebook
+        from robodyn.solvers.checking import (
+            Settings, answer_files, check_batch, check_outputs, key_files, load_keys, report_to_data,
+            write_feedback, write_gradebook,
+        )
+        from robodyn.solvers.time_limit import command_time_limit, stage
 
         if not key:
             raise ExerciseError(None, "no answer key: give --key with exercise files or folders",
                                 hint="e.g. robodyn check answers/ --key exercises/unidad05")
-        files = answer_files(answers)
-        if not files:
-            raise ExerciseError(None, "no answer files found in " + ", ".join(map(str, answers)),
-                                hint="answer files are .yaml with 'student:' or .csv")
-        keys = load_keys(key)
-        if not keys:
-            raise ExerciseError(None, "no exercise files found in " + ", ".join(map(str, key)),
-                                hint="--key takes exercise .yaml files or folders of them")
-        with _progress() as advance:
-            report = check_batch(files, keys, jobs=jobs, progress=advance,
-                                 settings=Settings(latex_answers=feedback is not None))
-        inputs = [*files, *key_files(key)]
-        if gradebook is not None:
-            write_gradebook(gradebook, report, protect=inputs)
-        if feedback is not None:
-            write_feedback(feedback, report, lang.value, protect=inputs)
+        with command_time_limit(timeout):
+            files = answer_files(answers)
+            if not files:
+                raise ExerciseError(None, "no answer files found in " + ", ".join(map(str, answers)),
+                                    hint="answer files are .yaml with 'student:' or .csv")
+            inputs = [*files, *key_files(key)]
+            check_outputs(gradebook, feedback, inputs)
+            keys = load_keys(key)
+            if not keys:
+                raise ExerciseError(None, "no exercise files found in " + ", ".join(map(str, key)),
+                                    hint="--key takes exercise .yaml files or folders of them")
+            with _progress() as advance:
+                report = check_batch(files, keys, jobs=jobs, progress=advance,
+                                     settings=Settings(latex_answers=feedback is not None))
+            with stage("writing the outputs"):
+                if gradebook is not None:
+                    write_gradebook(gradebook, report, protect=inputs)
+                if feedback is not None:
+                    write_feedback(feedback, report, lang.value, protect=inputs)
         if format is CheckFormat.json:
             typer.echo(json.dumps(report_to_data(report, lang.value), ensure_ascii=False, indent=2))
         else:
@@ -109,11 +118,11 @@ def _print_table(report, lang: str) -> None:
     from rich.markup import escape
     from rich.table import Table
 
-    from robodyn.solvers.checking.diagnosis import describe_all, prose
-    from robodyn.solvers.checking.report import score_text
+    from robodyn.templates.feedback import score_text
+    from robodyn.templates.feedback_text import describe_all, words
 
-    words = prose(lang)
-    heading, verdicts = words["table"], words["verdicts"]
+    prose = words(lang)
+    heading, verdicts = prose["check_table"], prose["verdicts"]
     table = Table(title=heading["title"], show_lines=False)
     for column in ("student", "exercise", "item", "verdict", "score", "feedback"):
         table.add_column(heading[column], overflow="fold", no_wrap=column in ("exercise", "item"))

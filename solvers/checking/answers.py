@@ -9,13 +9,24 @@ formula stays text until :mod:`robodyn.solvers.checking.check` reads it with the
 
 A YAML number counts as its text (``0.150`` stays ``"0.150"``, not the float 0.15); a
 duplicate key, bytes that are not UTF-8 or a missing column make the file (for a CSV row
-problem: that student) an error, never silently dropped.
+problem: that student) an error, never silently dropped. ``.nan`` and ``.inf`` are no
+answers (that item is invalid).
+
+Hostile files are that file's error, never the batch's: an answer file is a regular file of
+at most :data:`MAX_ANSWER_BYTES` (a FIFO or a device is refused without being opened for
+long), a control character (other than tab and line breaks) rejects the file (in a CSV:
+that row), a CSV cell longer than :data:`MAX_CELL_CHARS` makes that row's answer invalid,
+and any other exception while reading becomes the file's error.
 """
 
 from __future__ import annotations
 
 import csv
 import io
+import math
+import os
+import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable
@@ -26,10 +37,13 @@ from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise.files import find_files
 from robodyn.solvers.exercise.yaml_source import read_yaml_text
 
-__all__ = ["AnswerItem", "StudentAnswers", "FileError", "read_answers",
-           "answer_files", "is_answer_data", "CSV_COLUMNS"]
+__all__ = ["AnswerItem", "StudentAnswers", "FileError", "read_answers", "failure_reason",
+           "answer_files", "is_answer_data", "CSV_COLUMNS", "MAX_ANSWER_BYTES", "MAX_CELL_CHARS"]
 
 CSV_COLUMNS = ("student_id", "student_name", "exercise", "item", "answer")
+MAX_ANSWER_BYTES = 5 * 2 ** 20    # one answer file (YAML or a whole class CSV)
+MAX_CELL_CHARS = 131072           # one CSV cell (the csv module's default field limit)
+_CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
 _YAML_SUFFIXES = (".yaml", ".yml")
 
 
@@ -85,11 +99,24 @@ def answer_files(paths: Iterable[str | Path]) -> list[Path]:
 def _looks_like_answers(path: Path) -> bool:
     """Cheap scan for a top-level ``student:`` key; unreadable files count (to be reported)."""
     try:
-        text = path.read_text(encoding="utf-8-sig")
+        with path.open("rb") as stream:
+            raw = stream.read(MAX_ANSWER_BYTES + 1)
+        if len(raw) > MAX_ANSWER_BYTES:
+            return True
+        text = raw.decode("utf-8-sig")
     except (OSError, UnicodeDecodeError):
         return True
     return any(line.startswith("student:") or line.startswith("student :")
                for line in text.splitlines())
+
+
+def failure_reason(error: BaseException) -> str:
+    """A short reason for an unexpected failure (no traceback, no student text)."""
+    if isinstance(error, RecursionError):
+        return "it is nested too deeply"
+    if isinstance(error, MemoryError):
+        return "it needs too much memory"
+    return f"unexpected {type(error).__name__}"
 
 
 def read_answers(path: str | Path) -> tuple[list[StudentAnswers], list[FileError]]:
@@ -97,7 +124,33 @@ def read_answers(path: str | Path) -> tuple[list[StudentAnswers], list[FileError
     path = Path(path)
     name = str(path)
     try:
-        raw = path.read_bytes()
+        return _read_answers(path, name)
+    except Exception as error:  # noqa: BLE001 - whatever a file does, it is that file's error
+        return [], [FileError(name, None, f"cannot be read: {failure_reason(error)}")]
+
+
+def _read_bytes(path: Path) -> bytes:
+    """The file's bytes; OSError for anything that is not a regular file within the limit."""
+    info = os.stat(path)
+    if not stat.S_ISREG(info.st_mode):
+        raise IsADirectoryError(0, "a folder") if stat.S_ISDIR(info.st_mode) \
+            else OSError(0, "not a regular file (a FIFO, socket or device)")
+    if info.st_size > MAX_ANSWER_BYTES:
+        raise OSError(0, f"larger than {MAX_ANSWER_BYTES // 2 ** 20} MiB")
+    # O_NONBLOCK: a FIFO swapped in after the check cannot make open() wait for a writer
+    handle = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    with os.fdopen(handle, "rb") as stream:
+        if not stat.S_ISREG(os.fstat(stream.fileno()).st_mode):
+            raise OSError(0, "not a regular file (a FIFO, socket or device)")
+        raw = stream.read(MAX_ANSWER_BYTES + 1)
+    if len(raw) > MAX_ANSWER_BYTES:
+        raise OSError(0, f"larger than {MAX_ANSWER_BYTES // 2 ** 20} MiB")
+    return raw
+
+
+def _read_answers(path: Path, name: str) -> tuple[list[StudentAnswers], list[FileError]]:
+    try:
+        raw = _read_bytes(path)
     except OSError as error:
         return [], [FileError(name, None, f"cannot be read ({error.strerror})")]
     try:
@@ -108,11 +161,18 @@ def read_answers(path: str | Path) -> tuple[list[StudentAnswers], list[FileError
                                           "(save the file as UTF-8)")]
     if path.suffix.lower() == ".csv":
         return _read_csv(text, name)
+    control = _CONTROL.search(text)
+    if control:
+        return [], [FileError(name, text.count("\n", 0, control.start()) + 1, _control_message(control))]
     try:
         return [_read_yaml(text, name)], []
     except ExerciseError as error:
         return [], [FileError(name, error.line, _message(error))]
 
+
+def _control_message(match: re.Match) -> str:
+    return (f"control character U+{ord(match.group()):04X} (an answer file holds text: "
+            "only tabs and line breaks besides printable characters)")
 
 
 def _message(error: ExerciseError) -> str:
@@ -172,6 +232,8 @@ def _answer_text(value: object, written: str | None) -> tuple[str, str | None]:
         return "", "an answer is a text: write it in quotes, e.g. '[[a, 0], [0, b]]'"
     if value is None:
         return "", None
+    if isinstance(value, float) and not math.isfinite(value):
+        return "", f"{written or value} is not a finite number"
     return (written if written is not None else str(value)), None
 
 
@@ -208,54 +270,83 @@ def _child(node: yaml.Node | None, key: str) -> yaml.Node | None:
 def _read_csv(text: str, name: str) -> tuple[list[StudentAnswers], list[FileError]]:
     """A class CSV: one row per answer; rows of a student are grouped, in file order.
 
-    A structural problem (no header, missing column, broken quoting) rejects the file; a
-    bad row (wrong number of fields, empty id, the same item twice) rejects its student.
+    A structural problem (no header, missing column) rejects the file; a bad row (wrong
+    number of fields, the same item twice) rejects its student; a row the csv module cannot
+    split, with an empty id, a control character or an overlong id, exercise or item is
+    skipped with its error; an overlong answer is that item's problem.
     """
+    csv.field_size_limit(max(csv.field_size_limit(), MAX_ANSWER_BYTES + 1))
     reader = csv.reader(io.StringIO(text, newline=""))
     try:
         header = next(reader, None)
-        if header is None:
-            return [], [FileError(name, 1, "the file is empty (expected a header: "
-                                           + ", ".join(CSV_COLUMNS) + ")")]
-        columns = [column.strip().lower() for column in header]
-        missing = [column for column in CSV_COLUMNS if column not in columns]
-        if missing:
-            return [], [FileError(name, 1, f"missing column{'s' if len(missing) > 1 else ''} "
-                                           f"{', '.join(missing)} (the header needs "
-                                           f"{', '.join(CSV_COLUMNS)})")]
-        index = {column: columns.index(column) for column in CSV_COLUMNS}
-        students: dict[str, dict] = {}
-        errors: list[FileError] = []
-        for row in reader:
-            line = reader.line_num
-            if not any(cell.strip() for cell in row):
-                continue
-            if len(row) != len(columns):
-                errors.append(FileError(name, line, f"expected {len(columns)} fields, found {len(row)}"))
-                _reject(students, row[index["student_id"]].strip()
-                        if len(row) > index["student_id"] else "", line)
-                continue
-            cell = {column: row[position] for column, position in index.items()}
-            student_id = cell["student_id"].strip()
-            if not student_id:
-                errors.append(FileError(name, line, "empty student_id"))
-                continue
-            record = students.setdefault(student_id, {"name": cell["student_name"].strip(),
-                                                      "items": [], "seen": {}, "bad": None})
-            key = (cell["exercise"].strip(), cell["item"].strip())
-            if key in record["seen"]:
-                errors.append(FileError(name, line, f"duplicate key: student {student_id} answers "
-                                                    f"{key[0]} {key[1]} again (first on line "
-                                                    f"{record['seen'][key]}); keep one row"))
-                record["bad"] = line
-                continue
-            record["seen"][key] = line
-            record["items"].append(AnswerItem(key[0], key[1], cell["answer"], line))
     except csv.Error as error:
         return [], [FileError(name, reader.line_num, f"CSV error: {error}")]
+    if header is None:
+        return [], [FileError(name, 1, "the file is empty (expected a header: "
+                                       + ", ".join(CSV_COLUMNS) + ")")]
+    columns = [column.strip().lower() for column in header]
+    missing = [column for column in CSV_COLUMNS if column not in columns]
+    if missing:
+        return [], [FileError(name, 1, f"missing column{'s' if len(missing) > 1 else ''} "
+                                       f"{', '.join(missing)} (the header needs "
+                                       f"{', '.join(CSV_COLUMNS)})")]
+    index = {column: columns.index(column) for column in CSV_COLUMNS}
+    students: dict[str, dict] = {}
+    errors: list[FileError] = []
+    while True:
+        before = reader.line_num
+        try:
+            row = next(reader)
+        except StopIteration:
+            break
+        except csv.Error as error:
+            errors.append(FileError(name, reader.line_num, f"CSV error: {error}"))
+            if reader.line_num == before:   # no progress: the rest cannot be split
+                break
+            continue
+        try:
+            problem = _add_row(row, reader.line_num, columns, index, students)
+        except Exception as error:  # noqa: BLE001 - one row's failure is that row's
+            problem = f"cannot be read: {failure_reason(error)}"
+        if problem:
+            errors.append(FileError(name, reader.line_num, problem))
     result = [StudentAnswers(student_id, record["name"], name, tuple(record["items"]))
               for student_id, record in students.items() if record["bad"] is None]
     return result, errors
+
+
+def _add_row(row: list[str], line: int, columns: list[str], index: dict[str, int],
+             students: dict[str, dict]) -> str | None:
+    """Add one CSV row to its student; returns the row's error, if any."""
+    if not any(cell.strip() for cell in row):
+        return None
+    if len(row) != len(columns):
+        _reject(students, row[index["student_id"]].strip() if len(row) > index["student_id"] else "", line)
+        return f"expected {len(columns)} fields, found {len(row)}"
+    for cell in row:
+        control = _CONTROL.search(cell)
+        if control:
+            return _control_message(control)
+    cell = {column: row[position] for column, position in index.items()}
+    for column in ("student_id", "student_name", "exercise", "item"):
+        if len(cell[column]) > MAX_CELL_CHARS:
+            return f"the {column} cell is longer than {MAX_CELL_CHARS} characters"
+    student_id = cell["student_id"].strip()
+    if not student_id:
+        return "empty student_id"
+    record = students.setdefault(student_id, {"name": cell["student_name"].strip(),
+                                              "items": [], "seen": {}, "bad": None})
+    key = (cell["exercise"].strip(), cell["item"].strip())
+    if key in record["seen"]:
+        record["bad"] = line
+        return (f"duplicate key: student {student_id} answers {key[0]} {key[1]} again "
+                f"(first on line {record['seen'][key]}); keep one row")
+    record["seen"][key] = line
+    answer, problem = cell["answer"], None
+    if len(answer) > MAX_CELL_CHARS:
+        answer, problem = "", f"the answer is longer than {MAX_CELL_CHARS} characters"
+    record["items"].append(AnswerItem(key[0], key[1], answer, line, problem))
+    return None
 
 
 def _reject(students: dict[str, dict], student_id: str, line: int) -> None:

@@ -1,10 +1,10 @@
-"""What is wrong with an answer, as data, and the sentence that says it.
+"""What is wrong with an answer, as data.
 
 In: a parsed answer and its key value (sympy), a sampler that evaluates both at random
-points (see :class:`robodyn.solvers.checking.check.Sampler`) and the answer key. Out: a list of
-:class:`Diagnosis` records (``Diagnosis("missing_term", terms=(m1*d1_ddot,))``) and, at
-output time, their sentences in Spanish or English from
-``templates/i18n/<lang>/checking.yaml``, with terms in textbook notation.
+points (see :class:`robodyn.solvers.checking.sampler.Sampler`) and the answer key. Out: a
+list of :class:`Diagnosis` records (``Diagnosis("missing_term", terms=(m1*d1_ddot,))``);
+their sentences (Spanish or English, terms in textbook notation) are
+:mod:`robodyn.templates.feedback_text`'s.
 
 Mistakes recognised, most specific first: the whole sign, a constant factor (2, 1/2...),
 sine and cosine swapped, one symbol written for another (l_3 for L_3), a known wrong tensor
@@ -15,26 +15,18 @@ each term is named: missing, extra, wrong sign, wrong factor or wrong coefficien
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field, replace
 from fractions import Fraction
-from functools import lru_cache
-from pathlib import Path
-from types import MappingProxyType
 from typing import Any, Mapping, Sequence
 
 import numpy as np
 import sympy as sp
-from sympy.printing.precedence import PRECEDENCE, precedence
-from sympy.printing.pretty.pretty_symbology import pretty_symbol
-from sympy.printing.str import StrPrinter
 
 from robodyn.solvers.errors import ExpressionError
-from robodyn.templates.notation import _factor_rank, _trig_subscript, joint_indices, latex, symbol_parts
+from robodyn.solvers.expressions.trig import reduce_sin_squares
 
-__all__ = ["Diagnosis", "diagnose", "trig_normal", "diagnose_matrix", "diagnose_numbers", "entries_only",
-           "parse_diagnosis", "shape_diagnosis", "describe", "describe_all", "entry_name",
-           "line_text", "prose"]
+__all__ = ["Diagnosis", "diagnose", "term_diagnoses", "diagnose_matrix", "diagnose_numbers",
+           "entries_only", "parse_diagnosis", "shape_diagnosis"]
 
 # More wrong terms than this are summarised ("and 5 more terms") rather than listed.
 _MAX_TERMS = 4
@@ -182,31 +174,11 @@ def _grouped(expr: sp.Expr, motion: set[sp.Symbol]) -> dict[sp.Expr, sp.Expr]:
     return groups
 
 
-def _reduce_squares(expr: sp.Expr) -> sp.Expr:
-    """Write sin(x)^n (n >= 2) with cos(x)^2 = 1 - sin(x)^2 so identities cancel."""
-    def is_square(e):
-        return e.is_Pow and isinstance(e.base, sp.sin) and e.exp.is_Integer and e.exp >= 2
-
-    for _ in range(60):
-        reduced = sp.expand(expr.replace(is_square, lambda e: (1 - sp.cos(e.base.args[0]) ** 2)
-                                         * e.base ** (e.exp - 2)))
-        if reduced == expr:
-            return reduced
-        expr = reduced
-    return expr
-
-
-def trig_normal(expr: sp.Expr) -> sp.Expr:
-    """A polynomial normal form in sines and cosines: zero when ``expr`` is an identity of
-    products and powers of sin/cos of sums of angles (the usual robotics case)."""
-    return _reduce_squares(sp.expand(sp.expand_trig(expr)))
-
-
 def term_diagnoses(answer: sp.Expr, expected: sp.Expr, motion: set[sp.Symbol]) -> list[Diagnosis]:
     """The difference with the key, term by term (the shorter of plain and trig-reduced)."""
     plain = _compare_terms(answer, expected, motion)
     if len(plain) > 1 and (answer.has(sp.sin) or expected.has(sp.sin)):
-        reduced = _compare_terms(_reduce_squares(answer), _reduce_squares(expected), motion)
+        reduced = _compare_terms(reduce_sin_squares(answer), reduce_sin_squares(expected), motion)
         if reduced and len(reduced) < len(plain):
             plain = reduced
     if len(plain) > _MAX_TERMS:
@@ -304,9 +276,10 @@ def diagnose_numbers(values: Sequence[complex], wanted: Sequence[complex], right
             continue
         extra = {"result": target.base} if many else {}
         entry = _entry(n, shape) if many else None
-        if k != 0 and a != 0:
-            ratio = (a / k).real
-            exponent = round(np.log10(abs(ratio))) if ratio else 0
+        with np.errstate(all="ignore"):
+            ratio = (a / k).real if k != 0 and a != 0 else 0.0
+        if ratio and np.isfinite(ratio):
+            exponent = round(np.log10(abs(ratio)))
             if abs(ratio + 1) < 0.005:
                 found.append(Diagnosis("sign", entry=entry, data=extra))
                 continue
@@ -316,145 +289,3 @@ def diagnose_numbers(values: Sequence[complex], wanted: Sequence[complex], right
         found.append(Diagnosis("numeric_value", entry=entry,
                                data={**extra, "expected": k.real, "got": a.real}))
     return found
-
-
-# --------------------------------------------------------------------------- sentences
-
-@lru_cache(maxsize=None)
-def prose(lang: str) -> Mapping[str, Any]:
-    """The checking prose of a language (``templates/i18n/<lang>/checking.yaml``)."""
-    import yaml
-    from robodyn import templates
-    text = (Path(templates.__file__).resolve().parent / "i18n" / lang / "checking.yaml") \
-        .read_text(encoding="utf-8")
-    return MappingProxyType(yaml.safe_load(text))
-
-
-_NAMES = {"tau": ("τ", r"\tau"), "M": ("M", "M"), "C": ("C", "C"), "G": ("G", "G"),
-          "center_of_mass": ("p_C", r"\mathbf{p}_C"), "inertia_com": ("I^C", r"\mathbf{I}^C")}
-
-
-def entry_name(result: str, entry: tuple[int, ...], style: str = "text") -> str:
-    """``M`` (1, 1) -> ``M_{1,1}``; ``inertia.1`` (1, 2) -> ``I^1_{1,2}``; ``tau`` (1,) -> ``τ_1``."""
-    root = result.removeprefix("numeric.")
-    text, tex = _NAMES.get(root, (root, root))
-    if root.startswith("inertia."):
-        frame = root.split(".", 1)[1]
-        text, tex = f"I^{frame}", rf"\mathbf{{I}}^{{{frame}}}"
-    index = ",".join(str(i) for i in entry)
-    return f"{text}_{{{index}}}" if style == "text" else f"{tex}_{{{index}}}"
-
-
-def _format(value: Any, style: str, joints: Mapping) -> str:
-    if isinstance(value, sp.Rational) and not value.is_Integer and _decimal(value):
-        return _decimal(value) if style == "text" else f"${_decimal(value)}$"
-    if isinstance(value, (sp.Basic, sp.MatrixBase)):
-        return line_text(value, joints) if style == "text" else f"${latex(value, joints=joints)}$"
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    return str(value)
-
-
-def describe(diagnosis: Diagnosis, lang: str = "es", style: str = "text", joints: Sequence = ()) -> str:
-    """The sentence of one diagnosis; ``style`` is ``text`` (terminal, JSON) or ``latex`` (Markdown)."""
-    sentences = prose(lang)["feedback"]
-    indices = joint_indices(joints)
-    values = {name: _format(value, style, indices) for name, value in diagnosis.data.items()}
-    if diagnosis.terms:
-        values["term"] = _format(diagnosis.terms[0], style, indices)
-    text = re.sub(r"<<(\w+)>>", lambda m: values[m.group(1)], sentences[diagnosis.kind])
-    if diagnosis.entry:
-        name = entry_name(diagnosis.data.get("result", ""), diagnosis.entry, style)
-        name = name if style == "text" else f"${name}$"
-        text = re.sub(r"<<(\w+)>>", lambda m: {"name": name, "text": text}[m.group(1)], sentences["entry"])
-    return text
-
-
-def describe_all(diagnoses: Sequence[Diagnosis], lang: str = "es", style: str = "text",
-                 joints: Sequence = ()) -> str:
-    return "; ".join(describe(d, lang, style, joints) for d in diagnoses)
-
-
-# --------------------------------------------------------------------------- one-line notation
-
-_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
-_SUBSCRIPT = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
-
-
-def _decimal(value: sp.Rational) -> str | None:
-    """A rational whose denominator is a power of ten, as the decimal a student wrote."""
-    q = int(value.q)
-    digits = len(str(q)) - 1
-    if q != 10 ** digits or digits == 0:
-        return None
-    sign, p = ("-" if value.p < 0 else ""), abs(int(value.p))
-    whole, fraction = divmod(p, q)
-    return f"{sign}{whole}.{str(fraction).rjust(digits, '0').rstrip('0')}"
-
-
-class _LinePrinter(StrPrinter):
-    """One-line textbook notation for terminal feedback: m₁ d̈₁, g m₃ (L₃ + l₃) c₂, R²/20."""
-
-    def __init__(self, joints: Mapping[sp.Symbol, str]):
-        super().__init__({"order": "none"})
-        self._joints = joints
-
-    def _print_Symbol(self, e):
-        base, sub, dots = symbol_parts(e.name)
-        text = pretty_symbol(base + {0: "", 1: "dot", 2: "ddot"}[dots])
-        # digits have unicode subscripts; a mixed one (I_xx1) stays legible as _xx1
-        return text + (sub.translate(_SUBSCRIPT) if sub.isdigit() else f"_{sub}" if sub else "")
-
-    def _print_Rational(self, e):
-        return _decimal(e) or f"{e.p}/{e.q}"
-
-    def _trig(self, e, letter):
-        sub = _trig_subscript(e.args[0], self._joints)
-        if sub is not None:
-            return pretty_symbol(f"{letter}_{sub}")
-        return f"{type(e).__name__}({self._print(e.args[0])})"
-
-    def _print_sin(self, e):
-        return self._trig(e, "s")
-
-    def _print_cos(self, e):
-        return self._trig(e, "c")
-
-    def _print_Pow(self, e, rational=False):
-        if e.exp.is_Integer and e.exp > 1:
-            return self.parenthesize(e.base, PRECEDENCE["Pow"], strict=True) + str(e.exp).translate(_SUPERSCRIPT)
-        if e.exp == sp.S.Half:
-            return f"√({self._print(e.base)})"
-        return super()._print_Pow(e, rational)
-
-    def _print_Mul(self, e):
-        coefficient, rest = e.as_coeff_Mul()
-        sign = "-" if coefficient < 0 else ""
-        coefficient = abs(coefficient)
-        numerator, denominator = [], []
-        for factor in sorted(sp.Mul.make_args(rest), key=lambda f: _factor_rank(f, self._joints)):
-            base, exponent = factor.as_base_exp()
-            if exponent.is_Number and exponent < 0:
-                denominator.append(base ** -exponent)
-            elif factor != 1:
-                numerator.append(factor)
-        parts = [self.parenthesize(f, PRECEDENCE["Mul"], strict=False) for f in numerator]
-        if coefficient != 1 or not parts:
-            parts.insert(0, self._print(coefficient))
-        text = " ".join(parts)
-        if denominator:
-            below = " ".join(self.parenthesize(f, PRECEDENCE["Mul"], strict=False) for f in denominator)
-            text += "/" + (below if len(denominator) == 1 and precedence(denominator[0]) >= PRECEDENCE["Pow"]
-                           else f"({below})")
-        return sign + text
-
-    def _print_ImmutableDenseMatrix(self, e):
-        rows = ["[" + ", ".join(self._print(x) for x in e.row(i)) + "]" for i in range(e.rows)]
-        return "[" + ", ".join(rows) + "]"
-
-    _print_MutableDenseMatrix = _print_ImmutableDenseMatrix
-
-
-def line_text(expr: Any, joints: Mapping[sp.Symbol, str] | None = None) -> str:
-    """One line of textbook notation (``m₁ d̈₁``) for terminal and JSON feedback."""
-    return _LinePrinter(joints or {}).doprint(expr)

@@ -1,29 +1,36 @@
-"""A check report -> its outputs: JSON data, the gradebook CSV, feedback documents.
+"""A check report -> its outputs: JSON data, the gradebook CSV, the feedback folder.
 
-In: a :class:`~robodyn.solvers.checking.check.CheckReport` and a language. Out:
+In: a :class:`~robodyn.solvers.checking.results.CheckReport` and a language. Out:
 ``report_to_data`` (the check output JSON contract, docs/answers.md), ``write_gradebook``
 (CSV ``student_id, student_name, exercise, item, verdict, score, max_score``) and
-``write_feedback`` (one Markdown document per student, ``<student_id>.md``: each item, the
-answer in textbook notation, the verdict and what is wrong).
+``write_feedback`` (one Markdown document per student, ``<student_id>.md``, worded by
+:mod:`robodyn.templates.feedback`; the folder is replaced as a whole).
+
+Gradebook cells a spreadsheet would run as a formula (starting with ``=``, ``+``, ``-``,
+``@``, a tab or a carriage return) get a leading ``'`` unless they are numbers (OWASP):
+
+>>> [neutralised(cell) for cell in ("=HYPERLINK(1)", "-0.5", "+1", "@x", "Ana", 3)]
+["'=HYPERLINK(1)", '-0.5', '+1', "'@x", 'Ana', 3]
 """
 
 from __future__ import annotations
 
 import csv
 import io
-import re
 from pathlib import Path
 from typing import Any, Iterable
 
-from robodyn.solvers.checking.check import CheckReport, ItemResult, StudentResult
-from robodyn.solvers.errors import OutputError
+from robodyn.solvers.checking.outputs import check_outputs, file_stem, write_folder
+from robodyn.solvers.checking.results import CheckReport, ItemResult
 from robodyn.solvers.output_files import write_atomic
-from robodyn.solvers.checking.diagnosis import describe, describe_all, prose
+from robodyn.templates.feedback import feedback_markdown
+from robodyn.templates.feedback_text import describe_all
 
-__all__ = ["report_to_data", "write_gradebook", "write_feedback", "feedback_markdown",
-           "score_text", "GRADEBOOK_COLUMNS"]
+__all__ = ["report_to_data", "write_gradebook", "write_feedback", "feedback_file_names",
+           "neutralised", "GRADEBOOK_COLUMNS"]
 
 GRADEBOOK_COLUMNS = ("student_id", "student_name", "exercise", "item", "verdict", "score", "max_score")
+_FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
 
 
 def _number(value: float) -> int | float:
@@ -32,8 +39,15 @@ def _number(value: float) -> int | float:
     return int(value) if value.is_integer() else value
 
 
-def score_text(value: float) -> str:
-    return str(_number(value))
+def neutralised(cell: Any) -> Any:
+    """A text cell that a spreadsheet would read as a formula, made inert with ``'``."""
+    if not isinstance(cell, str) or not cell.startswith(_FORMULA_START):
+        return cell
+    try:
+        float(cell)
+    except ValueError:
+        return "'" + cell
+    return cell
 
 
 def _item_data(item: ItemResult, lang: str) -> dict[str, Any]:
@@ -62,68 +76,33 @@ def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[
     writer.writerow(GRADEBOOK_COLUMNS)
     for student in report.students:
         for item in student.items:
-            writer.writerow([student.id, student.name, item.exercise, item.item, item.verdict,
-                             _number(item.score), _number(item.max_score)])
+            writer.writerow([neutralised(cell) for cell in (
+                student.id, student.name, item.exercise, item.item, item.verdict,
+                _number(item.score), _number(item.max_score))])
     write_atomic(path, buffer.getvalue(), protect=protect)
 
 
-def _fill(sentence: str, **values: Any) -> str:
-    return re.sub(r"<<(\w+)>>", lambda m: str(values[m.group(1)]), sentence)
-
-
-def _answer_markdown(item: ItemResult) -> str:
-    if item.answer_latex is None:
-        text = item.answer.replace("`", "'")
-        return f"`{text}`" if text else "—"
-    return f"$${item.answer_latex}$$"
-
-
-def feedback_markdown(student: StudentResult, lang: str = "es") -> str:
-    """The feedback document of one student (Markdown with LaTeX math)."""
-    words = prose(lang)
-    doc, verdicts = words["document"], words["verdicts"]
-    lines = [f"# {_fill(doc['title'], name=student.name or student.id, id=student.id)}", "",
-             _fill(doc["source"], source=student.source), "",
-             f"**{_fill(doc['score'], score=score_text(student.score), max_score=score_text(student.max_score))}**"]
-    exercise = None
-    for item in student.items:
-        if item.exercise != exercise:
-            exercise = item.exercise
-            lines += ["", f"## {_fill(doc['exercise'], exercise=exercise)}"]
-        lines += ["", f"### `{item.item}` — {verdicts[item.verdict]} "
-                      f"({score_text(item.score)} / {score_text(item.max_score)})", "",
-                  f"{doc['answer']}:", "", _answer_markdown(item)]
-        if item.diagnoses:
-            lines.append("")
-        lines += [f"- {describe(d, lang, 'latex', item.joints)}" for d in item.diagnoses]
-        if item.notes:
-            lines += ["", f"*{doc['note']}: {describe_all(item.notes, lang, 'latex', item.joints)}*"]
-    return "\n".join(lines) + "\n"
-
-
-def _file_name(student_id: str) -> str:
-    """A student id as a safe file name (no folders, no hidden files)."""
-    name = re.sub(r"[^\w.-]", "_", student_id).lstrip(".")
-    return name or "student"
+def feedback_file_names(report: CheckReport) -> list[str]:
+    """``<stem>.md`` per student, in order: bounded safe stems, ``-2``, ``-3``... when two
+    ids give the same stem."""
+    names: list[str] = []
+    used: set[str] = set()
+    for student in report.students:
+        stem = file_stem(student.id)
+        candidate, n = stem, 1
+        while candidate in used:  # two ids with one stem: keep both documents
+            n += 1
+            candidate = f"{stem}-{n}"
+        used.add(candidate)
+        names.append(f"{candidate}.md")
+    return names
 
 
 def write_feedback(folder: str | Path, report: CheckReport, lang: str = "es", *,
                    protect: Iterable[Path] = ()) -> list[Path]:
-    """Write ``<student_id>.md`` for every student; returns the paths written."""
-    folder = Path(folder)
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise OutputError(f"{folder}: cannot create the feedback folder ({error.strerror})") from None
-    written: list[Path] = []
-    used: set[str] = set()
-    for student in report.students:
-        stem = _file_name(student.id)
-        candidate, n = stem, 1
-        while candidate in used:  # the same id in two files: keep both documents
-            n += 1
-            candidate = f"{stem}-{n}"
-        used.add(candidate)
-        path = folder / f"{candidate}.md"
-        written.append(write_atomic(path, feedback_markdown(student, lang), protect=protect))
-    return written
+    """Replace ``folder`` with one feedback document per student; returns the paths written.
+    Refused (OutputError) when the folder holds or is inside one of ``protect`` (the inputs)."""
+    check_outputs(None, Path(folder), protect)
+    documents = {name: feedback_markdown(student, lang)
+                 for name, student in zip(feedback_file_names(report), report.students)}
+    return write_folder(folder, documents)

@@ -13,9 +13,10 @@ import pytest
 import sympy as sp
 
 from robodyn.solvers.checking.answers import AnswerItem
-from robodyn.solvers.checking.check import (
-    Settings, check_item, load_keys, resolve, split_unit, time_limit,
-)
+from robodyn.solvers.checking.check import check_item
+from robodyn.solvers.checking.keys import load_keys
+from robodyn.solvers.checking.results import Settings
+from robodyn.solvers.time_limit import time_limit
 
 EXERCISES = Path(__file__).resolve().parents[2] / "exercises" / "unidad05"
 DATA = Path(__file__).resolve().parents[1] / "data" / "answers"
@@ -155,34 +156,6 @@ def test_entries_of_c_compare_with_the_christoffel_symbols(keys):
     assert grade(keys, "u05-e10", "C.1.2", "-m3*(L3+l3)*theta2_dot*cos(theta2)").verdict == "correct"
 
 
-# --------------------------------------------------------------------------- numeric answers
-
-@pytest.mark.parametrize("text, verdict", [
-    ("2827.43 g", "correct"),          # the seed's number
-    ("2.83 kg", "correct"),            # 0.09 % off, answers are rounded
-    ("2827.43", "correct"),            # no unit: the exercise's units (g)
-    ("2850 g", "incorrect"),           # 0.8 % off
-    ("2.82743", "incorrect"),          # kg written without the unit
-    ("2827.43 mm", "invalid"),         # not a mass
-])
-def test_numeric_mass_of_the_cone_with_units_and_tolerance(keys, text, verdict):
-    assert grade(keys, "u05-e09", "numeric.mass", text).verdict == verdict
-
-
-def test_numeric_inertia_matrix_in_other_units(keys):
-    # 7.0686e6 g mm^2 = 7.0686e-3 kg m^2
-    text = "[[7.0686e-3, 0, 0], [0, 7.0686e-3, 0], [0, 0, 8.4823e-3]] kg*m^2"
-    assert grade(keys, "u05-e09", "numeric.inertia.1", text).verdict == "correct"
-    assert grade(keys, "u05-e09", "numeric.inertia.1.3.3", "8.4823e6 g mm^2").verdict == "correct"
-
-
-def test_split_unit_keeps_the_number_and_the_unit_apart():
-    assert split_unit("7.0686e6 g*mm^2") == ("7.0686e6", "g*mm^2")
-    assert split_unit("7.0686e6 g mm^2") == ("7.0686e6", "g*mm^2")
-    assert split_unit("[[1, 0], [0, 2]] kg") == ("[[1, 0], [0, 2]]", "kg")
-    assert split_unit("2827.43") == ("2827.43", "")
-
-
 # --------------------------------------------------------------------------- items that do not exist
 
 def test_unknown_item_and_unknown_exercise_are_invalid_and_worth_nothing(keys):
@@ -191,17 +164,6 @@ def test_unknown_item_and_unknown_exercise_are_invalid_and_worth_nothing(keys):
     assert unknown_item.diagnoses[0].kind == "unknown_item"
     unknown_exercise = grade(keys, "u05-e99", "tau.1", "0")
     assert unknown_exercise.verdict == "invalid" and unknown_exercise.diagnoses[0].kind == "unknown_exercise"
-
-
-def test_item_paths_resolve_whole_results_and_one_based_entries(keys):
-    key = keys["u05-e10"]
-    assert resolve(key, "M").value == key.results["M"]
-    assert resolve(key, "M.1.2").value == key.results["M"][0, 1]
-    assert resolve(key, "tau.3").value == key.results["tau"][2]
-    assert resolve(key, "M.0.1") is None and resolve(key, "tau.4") is None and resolve(key, "M.1") is None
-    cone = keys["u05-e09"]
-    assert resolve(cone, "inertia.1.3.3").value == cone.results["inertia"]["1"][2, 2]
-    assert resolve(cone, "numeric.inertia.1.1.1").quantity == "inertia"
 
 
 # --------------------------------------------------------------------------- hostile answers
@@ -267,9 +229,3 @@ def test_time_limit_interrupts_a_busy_block_and_nests():
             while True:
                 pass
     assert outer.expired and not inner.expired
-
-
-def test_keys_pickle_for_the_worker_processes(keys):
-    import pickle
-    copy = pickle.loads(pickle.dumps(keys))
-    assert copy["u05-e10"].results["M"] == keys["u05-e10"].results["M"]

@@ -13,8 +13,10 @@ import pytest
 import sympy as sp
 
 from robodyn.solvers.checking.answers import AnswerItem
-from robodyn.solvers.checking.check import check_item, load_keys
-from robodyn.solvers.checking.diagnosis import Diagnosis, describe, entry_name, line_text
+from robodyn.solvers.checking.check import check_item
+from robodyn.solvers.checking.diagnosis import Diagnosis
+from robodyn.solvers.checking.keys import load_keys
+from robodyn.templates.feedback_text import describe
 
 EXERCISES = Path(__file__).resolve().parents[2] / "exercises" / "unidad05"
 DATA = Path(__file__).resolve().parents[1] / "data" / "answers"
@@ -147,17 +149,3 @@ def test_a_numeric_answer_off_by_a_power_of_ten_suggests_the_units():
     keys = load_keys([EXERCISES / "u05-e09.yaml"])
     result = check_item(keys["u05-e09"], AnswerItem("u05-e09", "numeric.mass", "2.82743"))
     assert result.diagnoses == (Diagnosis("power_of_ten", data={"exponent": -3}),)
-
-
-def test_textbook_notation_on_one_line():
-    joints = {theta2: "2", theta3: "3"}
-    assert line_text(m1 * d1_ddot) == "m₁ d̈₁"
-    assert line_text(g * m3 * (L3 + l3) * sp.cos(theta2), joints) == "m₃ g (L₃ + l₃) c₂"
-    assert line_text(sp.Rational(3, 20) * sp.Symbol("m") * sp.Symbol("R") ** 2) == "3/20 m R²"
-    assert line_text(sp.cos(theta2 + theta3), joints) == "c₂₃"
-
-
-def test_entry_names_follow_the_textbook():
-    assert entry_name("M", (1, 1)) == "M_{1,1}"
-    assert entry_name("tau", (2,)) == "τ_{2}"
-    assert entry_name("inertia.1", (1, 2), "latex") == r"\mathbf{I}^{1}_{1,2}"

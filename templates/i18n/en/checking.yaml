@@ -1,5 +1,5 @@
 # Prose of `robodyn check`: what is wrong with an answer. <<name>> is filled by
-# robodyn.solvers.checking.diagnosis.describe (terms already in textbook notation).
+# robodyn.templates.feedback_text.describe (terms already in textbook notation).
 feedback:
   entry: "<<name>>: <<text>>"
   unknown_exercise: "there is no key for exercise <<exercise>> (check --key and the exercise id)"
@@ -33,12 +33,14 @@ feedback:
   within_tolerance: "agrees within the numeric tolerance, but not exactly (rounded constants?)"
   power_of_ten: "the value is multiplied by 10^<<exponent>> (units?)"
   numeric_value: "expected <<expected>>, written <<got>>"
+  not_finite: "the answer is not a finite number (too large, or undefined)"
+  failed: "the answer could not be graded: <<message>>"
 verdicts:
   correct: "correct"
   partial: "partial"
   incorrect: "incorrect"
   invalid: "invalid"
-document:
+feedback_document:
   title: "Feedback for <<name>> (<<id>>)"
   score: "Score: <<score>> out of <<max_score>>"
   exercise: "Exercise <<exercise>>"
@@ -49,7 +51,7 @@ document:
   feedback: "Remarks"
   note: "Note"
   source: "Answer file: <<source>>"
-table:
+check_table:
   title: "Answer check"
   student: "Student"
   exercise: "Exercise"

@@ -1,5 +1,5 @@
 # Prose of `robodyn check`: what is wrong with an answer. <<name>> is filled by
-# robodyn.solvers.checking.diagnosis.describe (terms already in textbook notation).
+# robodyn.templates.feedback_text.describe (terms already in textbook notation).
 feedback:
   entry: "<<name>>: <<text>>"
   unknown_exercise: "no hay clave para el ejercicio <<exercise>> (revisa --key y el id del ejercicio)"
@@ -33,12 +33,14 @@ feedback:
   within_tolerance: "coincide dentro de la tolerancia numérica, pero no exactamente (¿constantes redondeadas?)"
   power_of_ten: "el valor está multiplicado por 10^<<exponent>> (¿unidades?)"
   numeric_value: "se esperaba <<expected>>, se escribió <<got>>"
+  not_finite: "la respuesta no es un número finito (demasiado grande, o indefinido)"
+  failed: "la respuesta no se pudo corregir: <<message>>"
 verdicts:
   correct: "correcta"
   partial: "parcial"
   incorrect: "incorrecta"
   invalid: "no válida"
-document:
+feedback_document:
   title: "Retroalimentación de <<name>> (<<id>>)"
   score: "Puntuación: <<score>> de <<max_score>>"
   exercise: "Ejercicio <<exercise>>"
@@ -49,7 +51,7 @@ document:
   feedback: "Observaciones"
   note: "Nota"
   source: "Archivo de respuestas: <<source>>"
-table:
+check_table:
   title: "Revisión de respuestas"
   student: "Alumno"
   exercise: "Ejercicio"

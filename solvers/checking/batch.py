@@ -1,0 +1,169 @@
+"""Many answer files at once: a process pool that survives the death of a worker.
+
+In: answer files (or folders), the keys and the settings. Out: a
+:class:`~robodyn.solvers.checking.results.CheckReport` in the order of the files. YAML
+files are read by the workers; class CSV files are read here and split by student so one
+big class still spreads over the workers.
+
+Nothing one file does stops the batch: any exception while reading or grading a file is
+that file's :class:`~robodyn.solvers.checking.answers.FileError`; a worker process that
+dies (out of memory, a crash) is replaced, the files it may have been grading are graded
+again one per process, and the one that kills its process again is reported. The same
+student id in two files is graded once: the first file in path order (the order the
+files are given, folders sorted) is graded, each later one is an error naming the file
+that was graded. Each file is graded as the stage ``grading <file>`` of the command's
+time limit, which always passes through.
+"""
+
+from __future__ import annotations
+
+import os
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+from pathlib import Path
+from typing import Callable, Iterable, Mapping, Sequence
+
+from robodyn.solvers.checking.answers import FileError, StudentAnswers, answer_files, failure_reason, read_answers
+from robodyn.solvers.checking.check import check_student
+from robodyn.solvers.checking.keys import AnswerKey
+from robodyn.solvers.checking.results import CheckReport, Settings, StudentResult
+from robodyn.solvers.time_limit import stage
+
+__all__ = ["check_batch"]
+
+Task = Path | StudentAnswers
+Outcome = tuple[list[StudentResult], list[FileError]]
+
+_worker_keys: Mapping[str, AnswerKey] = {}
+_worker_settings = Settings()
+
+
+def _init_worker(keys: Mapping[str, AnswerKey], settings: Settings) -> None:
+    global _worker_keys, _worker_settings
+    _worker_keys, _worker_settings = keys, settings
+
+
+def _source(task: Task) -> str:
+    return task.source if isinstance(task, StudentAnswers) else str(task)
+
+
+def _run_task(task: Task) -> Outcome:
+    """One unit of work: an answer file to read and grade, or one student already read."""
+    try:
+        if isinstance(task, StudentAnswers):
+            students, errors = [task], []
+        else:
+            students, errors = read_answers(task)
+        results = []
+        for student in students:
+            result, item_errors = check_student(student, _worker_keys, _worker_settings)
+            results.append(result)
+            errors += item_errors
+        return results, errors
+    except Exception as error:  # noqa: BLE001 - this file's failure, never the batch's
+        return [], [FileError(_source(task), None, f"cannot be graded: {failure_reason(error)}")]
+
+
+def _died(task: Task) -> Outcome:
+    return [], [FileError(_source(task), None, "the process grading this file died (out of "
+                                               "memory?); nothing in it is graded")]
+
+
+def _pool_round(tasks: Sequence[Task], indices: Sequence[int], outcomes: list, jobs: int,
+                keys: Mapping[str, AnswerKey], settings: Settings,
+                advance: Callable[[], None]) -> list[int]:
+    """Grade ``indices`` in one pool; returns those lost because a worker died."""
+    pool = ProcessPoolExecutor(max_workers=min(jobs, len(indices)), initializer=_init_worker,
+                               initargs=(dict(keys), settings))
+    lost: list[int] = []
+    finished = False
+    try:
+        futures = [(n, pool.submit(_run_task, tasks[n])) for n in indices]
+        for n, future in futures:
+            with stage(f"grading {_source(tasks[n])}"):
+                try:
+                    outcomes[n] = future.result()
+                except BrokenProcessPool:
+                    lost.append(n)
+                    continue
+                except Exception as error:  # noqa: BLE001 - e.g. a result that cannot be sent back
+                    outcomes[n] = [], [FileError(_source(tasks[n]), None,
+                                                 f"cannot be graded: {failure_reason(error)}")]
+            advance()
+        finished = True
+    finally:
+        if finished:
+            pool.shutdown(wait=True)
+        else:  # a time limit or an interrupt: do not wait for the workers, stop them
+            for process in list(getattr(pool, "_processes", {}).values()):
+                process.terminate()
+            pool.shutdown(wait=False, cancel_futures=True)
+    return lost
+
+
+def _pooled(tasks: Sequence[Task], keys, settings, jobs: int, advance) -> list[Outcome]:
+    outcomes: list = [None] * len(tasks)
+    lost = _pool_round(tasks, range(len(tasks)), outcomes, jobs, keys, settings, advance)
+    for n in lost:  # each suspect alone: a second death names the file
+        if _pool_round(tasks, [n], outcomes, 1, keys, settings, advance):
+            outcomes[n] = _died(tasks[n])
+            advance()
+    return outcomes
+
+
+def _first_file_wins(outcomes: Iterable[Outcome]) -> tuple[list[StudentResult], list[FileError]]:
+    students: list[StudentResult] = []
+    errors: list[FileError] = []
+    graded: dict[str, str] = {}
+    for results, task_errors in outcomes:
+        for result in results:
+            first = graded.get(result.id)
+            if first is None:
+                graded[result.id] = result.source
+                students.append(result)
+            else:
+                where = "earlier in the same file" if first == result.source else f"also in {first}"
+                errors.append(FileError(result.source, None, f"student id {result.id!r} is {where}; "
+                                                             f"only the first ({first}) is graded"))
+        errors += task_errors
+    return students, errors
+
+
+def check_batch(paths: Iterable[str | Path], keys: Mapping[str, AnswerKey], *, jobs: int | None = None,
+                settings: Settings = Settings(),
+                progress: Callable[[int, int], None] | None = None) -> CheckReport:
+    """Grade answer files (or folders of them) against ``keys``, ``jobs`` processes at once.
+
+    Results keep the order of the files; ``progress(done, total)`` is called as tasks finish.
+    """
+    files = answer_files(paths)
+    tasks: list[Task] = []
+    errors: list[FileError] = []
+    for file in files:
+        if file.suffix.lower() == ".csv":
+            with stage(f"grading {file}"):
+                students, file_errors = read_answers(file)
+            tasks += students
+            errors += file_errors
+        else:
+            tasks.append(file)
+    jobs = max(1, jobs or os.cpu_count() or 1)
+    done = 0
+
+    def advance() -> None:
+        nonlocal done
+        done += 1
+        if progress:
+            progress(done, len(tasks))
+
+    if jobs == 1 or len(tasks) < 2:
+        _init_worker(keys, settings)
+        outcomes = []
+        for task in tasks:
+            with stage(f"grading {_source(task)}"):
+                outcomes.append(_run_task(task))
+            advance()
+    else:
+        outcomes = _pooled(tasks, keys, settings, jobs, advance)
+    students, task_errors = _first_file_wins(outcomes)
+    return CheckReport(tuple(students), tuple(errors + task_errors))

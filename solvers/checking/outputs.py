@@ -1,0 +1,121 @@
+"""Where a check writes: outputs are regular files or new paths, never an input, never
+inside one another; the feedback folder is replaced as a whole.
+
+:func:`check_outputs` refuses (:class:`~robodyn.solvers.errors.OutputError`, before any
+grading) a gradebook that is a device, FIFO or folder, a gradebook inside the feedback
+folder, an output that is an input of the run or a folder holding one, and an existing
+feedback folder with anything but feedback documents (``*.md``) in it.
+:func:`write_folder` writes a folder's files into a temporary folder beside it and swaps it
+in (an atomic exchange where the system has one), so a kill leaves the old folder or the
+new one, and no temporary folder survives a normal or failed run. :func:`file_stem` makes a
+student id a bounded, safe file name.
+
+>>> file_stem("../x"), file_stem("a/b"), len(file_stem("é" * 300).encode())
+('_x', 'a_b', 111)
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import re
+import shutil
+import tempfile
+from pathlib import Path
+from typing import Iterable, Mapping
+
+from robodyn.solvers.errors import OutputError
+
+__all__ = ["check_outputs", "write_folder", "file_stem", "MAX_STEM_BYTES", "HASH_CHARS"]
+
+MAX_STEM_BYTES = 100     # a longer id is cut there and given a hash suffix
+HASH_CHARS = 10          # hex digits of sha256(id) in that suffix
+
+
+def file_stem(student_id: str) -> str:
+    """A student id as a safe file name stem: no folders, no hidden files, at most
+    ``MAX_STEM_BYTES + 1 + HASH_CHARS`` bytes of UTF-8 (cut ids keep a hash of the whole id)."""
+    name = re.sub(r"[^\w.-]", "_", student_id).lstrip(".") or "student"
+    encoded = name.encode("utf-8")
+    if len(encoded) <= MAX_STEM_BYTES:
+        return name
+    cut = encoded[:MAX_STEM_BYTES].decode("utf-8", errors="ignore")
+    return f"{cut}-{hashlib.sha256(student_id.encode('utf-8')).hexdigest()[:HASH_CHARS]}"
+
+
+def _inside(path: Path, folder: Path) -> bool:
+    return path == folder or folder in path.parents
+
+
+def check_outputs(gradebook: Path | None, feedback: Path | None, inputs: Iterable[Path]) -> None:
+    """Refuse outputs that would destroy something (see the module docstring)."""
+    inputs = [Path(p).resolve() for p in inputs]
+    if gradebook is not None:
+        target = Path(gradebook).resolve()
+        if target.exists() and not target.is_file():
+            raise OutputError(f"{gradebook}: the gradebook must be a regular file or a new path "
+                              "(this is a folder, a device or a FIFO)")
+        if any(target == p for p in inputs):
+            raise OutputError(f"refusing to overwrite the input file {gradebook}")
+        if feedback is not None and _inside(target, Path(feedback).resolve()):
+            raise OutputError(f"{gradebook}: the gradebook cannot be inside the feedback folder "
+                              f"{feedback} (it is replaced as a whole)")
+    if feedback is not None:
+        folder = Path(feedback).resolve()
+        if any(_inside(p, folder) for p in inputs):
+            raise OutputError(f"{feedback}: the feedback folder cannot hold an input of the "
+                              "check (answers or keys): it is replaced as a whole")
+        if folder.exists() and not folder.is_dir():
+            raise OutputError(f"{feedback}: the feedback output is a folder; this path is not one")
+        if folder.is_dir():
+            others = [p.name for p in folder.iterdir()
+                      if p.suffix != ".md" or p.is_symlink() or not p.is_file()]
+            if others:
+                raise OutputError(f"{feedback}: the feedback folder is replaced as a whole, and it "
+                                  f"holds {others[0]!r}, which is no feedback document; give a new "
+                                  "or an empty folder")
+
+
+def _exchange(a: Path, b: Path) -> bool:
+    """Swap two paths atomically (Linux renameat2 RENAME_EXCHANGE); False where unsupported."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        renameat2 = libc.renameat2
+    except (OSError, AttributeError):
+        return False
+    at_fdcwd, rename_exchange = -100, 2
+    return renameat2(at_fdcwd, os.fsencode(a), at_fdcwd, os.fsencode(b), rename_exchange) == 0
+
+
+def write_folder(folder: str | Path, files: Mapping[str, str]) -> list[Path]:
+    """Replace ``folder`` by a folder holding exactly ``files`` (name -> text)."""
+    folder = Path(folder)
+    try:
+        folder.parent.mkdir(parents=True, exist_ok=True)
+        temporary = Path(tempfile.mkdtemp(dir=folder.parent, prefix=f".{folder.name}.", suffix=".tmp"))
+    except OSError as error:
+        raise OutputError(f"{folder}: cannot create the feedback folder ({error.strerror})") from None
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temporary, 0o777 & ~umask)
+        for name, text in files.items():
+            (temporary / name).write_text(text, encoding="utf-8")
+        if folder.is_dir() and not folder.is_symlink():
+            if not _exchange(temporary, folder):
+                old = Path(tempfile.mkdtemp(dir=folder.parent, prefix=f".{folder.name}.", suffix=".old"))
+                os.rename(folder, old / folder.name)
+                os.rename(temporary, folder)
+                temporary = old
+        else:
+            if folder.is_symlink():
+                folder.unlink()
+            os.rename(temporary, folder)
+            temporary = None
+    except OSError as error:
+        raise OutputError(f"{folder}: cannot write the feedback ({error.strerror})") from None
+    finally:
+        if temporary is not None:
+            shutil.rmtree(temporary, ignore_errors=True)
+    return [folder / name for name in files]

@@ -1,0 +1,73 @@
+"""What checking produces, as plain data: per item, per student, per batch; and its settings.
+
+:class:`ItemResult` (a verdict -- ``correct``, ``partial``, ``incorrect``, ``invalid`` --, a
+score and :class:`~robodyn.solvers.checking.diagnosis.Diagnosis` records),
+:class:`StudentResult` (a student's items, summed), :class:`CheckReport` (every student and
+every file error of a batch) and :class:`Settings` (the budgets and tolerances of one answer).
+
+>>> item = ItemResult("e1", "tau.1", "m*g", "partial", 0.5, 1.0)
+>>> StudentResult("A1", "Ana", "ana.yaml", (item, item)).score
+1.0
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from robodyn.solvers.checking.answers import FileError
+from robodyn.solvers.checking.diagnosis import Diagnosis
+
+__all__ = ["Settings", "ItemResult", "StudentResult", "CheckReport"]
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Budgets of one answer (seconds) and tolerances."""
+
+    answer_seconds: float = 2.0        # parse + judge; beyond it the answer is invalid
+    diagnosis_seconds: float = 1.0     # naming the mistake; beyond it the verdict stands alone
+    confirm_seconds: float = 0.3       # symbolic confirmation of a numeric agreement
+    relative_tolerance: float = 1e-8
+    numeric_tolerance: float = 0.005   # answers of numeric.<path> are rounded
+    points: int = 6
+    latex_answers: bool = False        # keep each parsed answer (feedback documents show it in LaTeX)
+
+
+@dataclass(frozen=True)
+class ItemResult:
+    """One graded item; ``diagnoses`` say what is wrong, ``notes`` remark on a right answer."""
+
+    exercise: str
+    item: str
+    answer: str
+    verdict: str
+    score: float
+    max_score: float
+    diagnoses: tuple[Diagnosis, ...] = ()
+    notes: tuple[Diagnosis, ...] = ()
+    parsed: Any = None                 # the parsed answer (sympy), kept for feedback documents
+    line: int | None = None
+    joints: tuple = ()
+
+
+@dataclass(frozen=True)
+class StudentResult:
+    id: str
+    name: str
+    source: str
+    items: tuple[ItemResult, ...]
+
+    @property
+    def score(self) -> float:
+        return round(sum(item.score for item in self.items), 6)
+
+    @property
+    def max_score(self) -> float:
+        return round(sum(item.max_score for item in self.items), 6)
+
+
+@dataclass(frozen=True)
+class CheckReport:
+    students: tuple[StudentResult, ...]
+    errors: tuple[FileError, ...]

@@ -1,0 +1,175 @@
+r"""Checking's findings in words: the sentence of each diagnosis, names of entries, and
+one-line textbook notation for the terminal.
+
+In: :class:`~robodyn.solvers.checking.diagnosis.Diagnosis` records, a language and a style
+(``text``: terminal and JSON, terms as ``m₁ d̈₁``; ``latex``: Markdown documents, terms as
+``$m_{1} \ddot{d}_{1}$``). The sentences are the ``feedback`` of the one catalog
+(:mod:`robodyn.templates.messages`, ``templates/i18n/<lang>/checking.yaml``), filled by its
+one ``<<name>>`` filler.
+
+>>> from robodyn.solvers.checking.diagnosis import Diagnosis
+>>> describe(Diagnosis("sign"), "en")
+'the sign of the whole expression is wrong'
+>>> escape_markdown("# <b>$x$</b>")
+'\\# \\<b\\>\\$x\\$\\</b\\>'
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any, Mapping, Sequence
+
+import sympy as sp
+from sympy.printing.precedence import PRECEDENCE, precedence
+from sympy.printing.pretty.pretty_symbology import pretty_symbol
+from sympy.printing.str import StrPrinter
+
+from robodyn.solvers.checking.diagnosis import Diagnosis
+from robodyn.templates.messages import catalog, fill
+from robodyn.templates.notation import _factor_rank, _trig_subscript, joint_indices, latex, symbol_parts
+
+__all__ = ["words", "describe", "describe_all", "entry_name", "line_text", "escape_markdown"]
+
+_MARKDOWN_SPECIAL = re.compile(r"([\\`*_{}\[\]<>#$|~&])")
+
+
+def words(lang: str) -> Mapping[str, Any]:
+    """The prose of ``robodyn check`` in ``lang``: ``feedback`` sentences, ``verdicts``,
+    ``feedback_document`` and ``check_table`` words."""
+    return catalog(lang)
+
+
+def escape_markdown(text: str) -> str:
+    """Text as it reads, inert in Markdown, HTML and TeX math: no heading, tag, math or link."""
+    return _MARKDOWN_SPECIAL.sub(r"\\\1", " ".join(text.splitlines()))
+
+
+_NAMES = {"tau": ("τ", r"\tau"), "M": ("M", "M"), "C": ("C", "C"), "G": ("G", "G"),
+          "center_of_mass": ("p_C", r"\mathbf{p}_C"), "inertia_com": ("I^C", r"\mathbf{I}^C")}
+
+
+def entry_name(result: str, entry: tuple[int, ...], style: str = "text") -> str:
+    """``M`` (1, 1) -> ``M_{1,1}``; ``inertia.1`` (1, 2) -> ``I^1_{1,2}``; ``tau`` (1,) -> ``τ_1``."""
+    root = result.removeprefix("numeric.")
+    text, tex = _NAMES.get(root, (root, root))
+    if root.startswith("inertia."):
+        frame = root.split(".", 1)[1]
+        text, tex = f"I^{frame}", rf"\mathbf{{I}}^{{{frame}}}"
+    index = ",".join(str(i) for i in entry)
+    return f"{text}_{{{index}}}" if style == "text" else f"{tex}_{{{index}}}"
+
+
+def _format(value: Any, style: str, joints: Mapping) -> str:
+    if isinstance(value, sp.Rational) and not value.is_Integer and _decimal(value):
+        return _decimal(value) if style == "text" else f"${_decimal(value)}$"
+    if isinstance(value, (sp.Basic, sp.MatrixBase)):
+        return line_text(value, joints) if style == "text" else f"${latex(value, joints=joints)}$"
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return str(value) if style == "text" else escape_markdown(str(value))
+
+
+def describe(diagnosis: Diagnosis, lang: str = "es", style: str = "text", joints: Sequence = ()) -> str:
+    """The sentence of one diagnosis; ``style`` is ``text`` (terminal, JSON) or ``latex``
+    (Markdown with math; plain strings, which may come from the student, are escaped)."""
+    sentences = words(lang)["feedback"]
+    indices = joint_indices(joints)
+    values = {name: _format(value, style, indices) for name, value in diagnosis.data.items()}
+    if diagnosis.terms:
+        values["term"] = _format(diagnosis.terms[0], style, indices)
+    text = fill(sentences[diagnosis.kind], values)
+    if diagnosis.entry:
+        name = entry_name(diagnosis.data.get("result", ""), diagnosis.entry, style)
+        name = name if style == "text" else f"${name}$"
+        text = fill(sentences["entry"], {"name": name, "text": text})
+    return text
+
+
+def describe_all(diagnoses: Sequence[Diagnosis], lang: str = "es", style: str = "text",
+                 joints: Sequence = ()) -> str:
+    return "; ".join(describe(d, lang, style, joints) for d in diagnoses)
+
+
+# --------------------------------------------------------------------------- one-line notation
+
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+_SUBSCRIPT = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+
+
+def _decimal(value: sp.Rational) -> str | None:
+    """A rational whose denominator is a power of ten, as the decimal a student wrote."""
+    q = int(value.q)
+    digits = len(str(q)) - 1
+    if q != 10 ** digits or digits == 0:
+        return None
+    sign, p = ("-" if value.p < 0 else ""), abs(int(value.p))
+    whole, fraction = divmod(p, q)
+    return f"{sign}{whole}.{str(fraction).rjust(digits, '0').rstrip('0')}"
+
+
+class _LinePrinter(StrPrinter):
+    """One-line textbook notation for terminal feedback: m₁ d̈₁, g m₃ (L₃ + l₃) c₂, R²/20."""
+
+    def __init__(self, joints: Mapping[sp.Symbol, str]):
+        super().__init__({"order": "none"})
+        self._joints = joints
+
+    def _print_Symbol(self, e):
+        base, sub, dots = symbol_parts(e.name)
+        text = pretty_symbol(base + {0: "", 1: "dot", 2: "ddot"}[dots])
+        # digits have unicode subscripts; a mixed one (I_xx1) stays legible as _xx1
+        return text + (sub.translate(_SUBSCRIPT) if sub.isdigit() else f"_{sub}" if sub else "")
+
+    def _print_Rational(self, e):
+        return _decimal(e) or f"{e.p}/{e.q}"
+
+    def _trig(self, e, letter):
+        sub = _trig_subscript(e.args[0], self._joints)
+        if sub is not None:
+            return pretty_symbol(f"{letter}_{sub}")
+        return f"{type(e).__name__}({self._print(e.args[0])})"
+
+    def _print_sin(self, e):
+        return self._trig(e, "s")
+
+    def _print_cos(self, e):
+        return self._trig(e, "c")
+
+    def _print_Pow(self, e, rational=False):
+        if e.exp.is_Integer and e.exp > 1:
+            return self.parenthesize(e.base, PRECEDENCE["Pow"], strict=True) + str(e.exp).translate(_SUPERSCRIPT)
+        if e.exp == sp.S.Half:
+            return f"√({self._print(e.base)})"
+        return super()._print_Pow(e, rational)
+
+    def _print_Mul(self, e):
+        coefficient, rest = e.as_coeff_Mul()
+        sign = "-" if coefficient < 0 else ""
+        coefficient = abs(coefficient)
+        numerator, denominator = [], []
+        for factor in sorted(sp.Mul.make_args(rest), key=lambda f: _factor_rank(f, self._joints)):
+            base, exponent = factor.as_base_exp()
+            if exponent.is_Number and exponent < 0:
+                denominator.append(base ** -exponent)
+            elif factor != 1:
+                numerator.append(factor)
+        parts = [self.parenthesize(f, PRECEDENCE["Mul"], strict=False) for f in numerator]
+        if coefficient != 1 or not parts:
+            parts.insert(0, self._print(coefficient))
+        text = " ".join(parts)
+        if denominator:
+            below = " ".join(self.parenthesize(f, PRECEDENCE["Mul"], strict=False) for f in denominator)
+            text += "/" + (below if len(denominator) == 1 and precedence(denominator[0]) >= PRECEDENCE["Pow"]
+                           else f"({below})")
+        return sign + text
+
+    def _print_ImmutableDenseMatrix(self, e):
+        rows = ["[" + ", ".join(self._print(x) for x in e.row(i)) + "]" for i in range(e.rows)]
+        return "[" + ", ".join(rows) + "]"
+
+    _print_MutableDenseMatrix = _print_ImmutableDenseMatrix
+
+
+def line_text(expr: Any, joints: Mapping[sp.Symbol, str] | None = None) -> str:
+    """One line of textbook notation (``m₁ d̈₁``) for terminal and JSON feedback."""
+    return _LinePrinter(joints or {}).doprint(expr)

@@ -1,0 +1,86 @@
+"""A batch goes on whatever one file does: exceptions, a dying worker, a duplicated id."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+from robodyn.solvers.checking import batch
+from robodyn.solvers.checking.batch import check_batch
+from robodyn.solvers.time_limit import current_stage
+
+
+def _answer(folder: Path, name: str, student: str, text: str = "m1 + m2 + m3") -> Path:
+    path = folder / name
+    path.write_text(f"student: {{id: {student}, name: N{student}}}\nanswers:\n  u05-e10: {{M.1.1: '{text}'}}\n",
+                    encoding="utf-8")
+    return path
+
+
+@pytest.fixture
+def keys(unit_keys):
+    return {"u05-e10": unit_keys["u05-e10"]}
+
+
+def test_results_keep_the_order_of_the_files(tmp_path, keys):
+    files = [_answer(tmp_path, f"{n}.yaml", f"S{n}") for n in (3, 1, 2)]
+    report = check_batch(files, keys, jobs=2)
+    assert [s.id for s in report.students] == ["S3", "S1", "S2"]
+    assert all(s.items[0].verdict == "correct" for s in report.students) and report.errors == ()
+
+
+def test_the_same_id_in_two_files_is_graded_once_from_the_first_file(tmp_path, keys):
+    first = _answer(tmp_path, "b.yaml", "A1")
+    second = _answer(tmp_path, "a.yaml", "A1", "m2")
+    report = check_batch([first, second], keys, jobs=1)
+    assert [(s.id, s.source) for s in report.students] == [("A1", str(first))]
+    (error,) = report.errors
+    assert error.file == str(second) and str(first) in error.message and "only the first" in error.message
+
+
+def test_an_exception_while_reading_one_file_is_that_files_error(tmp_path, keys, monkeypatch):
+    good, bad = _answer(tmp_path, "good.yaml", "G1"), _answer(tmp_path, "bad.yaml", "B1")
+    real = batch.read_answers
+
+    def flaky(path):
+        if Path(path).name == "bad.yaml":
+            raise RecursionError("maximum recursion depth exceeded")
+        return real(path)
+
+    monkeypatch.setattr(batch, "read_answers", flaky)
+    report = check_batch([bad, good], keys, jobs=1)
+    assert [s.id for s in report.students] == ["G1"]
+    assert [(e.file, e.message) for e in report.errors] == [(str(bad), "cannot be graded: it is nested too deeply")]
+
+
+def test_a_worker_that_dies_is_replaced_and_its_file_reported(tmp_path, keys, monkeypatch):
+    files = [_answer(tmp_path, f"s{n}.yaml", f"S{n}") for n in range(4)]
+    files.insert(1, _answer(tmp_path, "die.yaml", "D1"))
+    real = batch.read_answers
+
+    def deadly(path):
+        if Path(path).name == "die.yaml":
+            os._exit(9)     # the worker process dies, as the OOM killer would make it
+        return real(path)
+
+    monkeypatch.setattr(batch, "read_answers", deadly)   # inherited by the forked workers
+    report = check_batch(files, keys, jobs=2)
+    assert [s.id for s in report.students] == ["S0", "S1", "S2", "S3"]
+    (error,) = report.errors
+    assert error.file == str(files[1]) and "died" in error.message
+
+
+def test_each_file_is_graded_as_a_named_stage(tmp_path, keys, monkeypatch):
+    path = _answer(tmp_path, "ana.yaml", "A1")
+    seen = []
+    real = batch.check_student
+
+    def spy(student, keys, settings):
+        seen.append(current_stage())
+        return real(student, keys, settings)
+
+    monkeypatch.setattr(batch, "check_student", spy)
+    check_batch([path], keys, jobs=1)
+    assert seen == [f"grading {path}"]

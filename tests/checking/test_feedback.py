@@ -1,0 +1,42 @@
+"""The feedback document of a student, from its Jinja template; student text is escaped."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from robodyn.solvers.checking.diagnosis import Diagnosis
+from robodyn.solvers.checking.results import ItemResult, StudentResult
+from robodyn.templates.feedback import feedback_markdown, score_text
+
+m1 = sp.Symbol("m1", positive=True)
+
+
+def _student(name="Ana", id_="A1", answer="m1", parsed=None):
+    items = (ItemResult("e1", "M.1.1", answer, "incorrect", 0, 1, (Diagnosis("missing_term", terms=(m1,)),),
+                        (), parsed),
+             ItemResult("e1", "G", "[0]", "correct", 1, 1, (), (Diagnosis("within_tolerance"),)),
+             ItemResult("e2", "mass", "", "invalid", 0, 2, (Diagnosis("empty"),)))
+    return StudentResult(id_, name, "answers/a.yaml", items)
+
+
+def test_the_document_reads_like_before():
+    assert feedback_markdown(_student(parsed=m1 + 1), "en") == (
+        "# Feedback for Ana (A1)\n\nAnswer file: answers/a.yaml\n\n**Score: 1 out of 4**\n\n"
+        "## Exercise e1\n\n### `M.1.1` — incorrect (0 / 1)\n\nAnswer:\n\n$$m_{1} + 1$$\n\n"
+        "- the term $m_{1}$ is missing\n\n### `G` — correct (1 / 1)\n\nAnswer:\n\n`[0]`\n\n"
+        "*Note: agrees within the numeric tolerance, but not exactly (rounded constants?)*\n\n"
+        "## Exercise e2\n\n### `mass` — invalid (0 / 2)\n\nAnswer:\n\n—\n\n- empty answer\n")
+
+
+def test_student_text_cannot_inject_markdown_html_or_tex():
+    text = feedback_markdown(_student(name="# Boss\n<script>alert(1)</script> $\\input{/etc/passwd}$",
+                                      answer="`x`\n\n# owned"), "en")
+    lines = text.splitlines()
+    assert [line for line in lines if line.startswith("# ")] == [lines[0]]
+    assert "<script>" not in text and "\\<script\\>" in text
+    assert "$\\input" not in text and "\\$\\\\input\\{/etc/passwd\\}\\$" in text
+    assert "`'x'  # owned`" in text and "\n# owned" not in text
+
+
+def test_scores_read_like_a_teacher_writes_them():
+    assert [score_text(v) for v in (9.0, 2 / 3, 0.5, 0)] == ["9", "0.6667", "0.5", "0"]
