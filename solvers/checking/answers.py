@@ -16,7 +16,8 @@ Hostile files are that file's error, never the batch's: an answer file is a regu
 at most :data:`MAX_ANSWER_BYTES` (a FIFO or a device is refused without being opened for
 long), a control character (other than tab and line breaks) rejects the file (in a CSV:
 that row), a CSV cell longer than :data:`MAX_CELL_CHARS` makes that row's answer invalid,
-and any other exception while reading becomes the file's error.
+reading one file takes at most :data:`READ_SECONDS`, and any other exception while reading
+becomes the file's error.
 """
 
 from __future__ import annotations
@@ -36,13 +37,16 @@ import yaml
 from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise.files import find_files
 from robodyn.solvers.exercise.yaml_source import read_yaml_text
+from robodyn.solvers.time_limit import time_limit
 
 __all__ = ["AnswerItem", "StudentAnswers", "FileError", "read_answers", "failure_reason",
-           "answer_files", "is_answer_data", "CSV_COLUMNS", "MAX_ANSWER_BYTES", "MAX_CELL_CHARS"]
+           "answer_files", "is_answer_data", "CSV_COLUMNS", "MAX_ANSWER_BYTES", "MAX_CELL_CHARS",
+           "READ_SECONDS"]
 
 CSV_COLUMNS = ("student_id", "student_name", "exercise", "item", "answer")
 MAX_ANSWER_BYTES = 5 * 2 ** 20    # one answer file (YAML or a whole class CSV)
 MAX_CELL_CHARS = 131072           # one CSV cell (the csv module's default field limit)
+READ_SECONDS = 10                 # reading one answer file (not grading it)
 _CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
 _YAML_SUFFIXES = (".yaml", ".yml")
 
@@ -124,9 +128,13 @@ def read_answers(path: str | Path) -> tuple[list[StudentAnswers], list[FileError
     path = Path(path)
     name = str(path)
     try:
-        return _read_answers(path, name)
+        with time_limit(READ_SECONDS):
+            return _read_answers(path, name)
     except Exception as error:  # noqa: BLE001 - whatever a file does, it is that file's error
         return [], [FileError(name, None, f"cannot be read: {failure_reason(error)}")]
+    # here only when the limit cut the reading short
+    return [], [FileError(name, None, f"cannot be read: it takes more than {READ_SECONDS} s "
+                                      "(aliases that expand too far?)")]
 
 
 def _read_bytes(path: Path) -> bytes:

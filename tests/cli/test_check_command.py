@@ -162,3 +162,21 @@ def test_gradebook_never_overwrites_an_answer_file(tmp_path):
                                       "--gradebook", str(answer)])
     assert result.exit_code == 2 and "refusing to overwrite the input file" in result.stderr
     assert answer.read_bytes() == before
+
+
+def test_timeout_zero_means_no_limit_and_the_option_is_documented(key_dir):
+    result = run(DATA / "class" / "S02.yaml", "--key", key_dir, "--format", "json", "--timeout", "0")
+    assert result.exit_code == 0, result.output
+    assert [s["id"] for s in json.loads(result.stdout)["students"]] == ["S02"]
+    help_text = runner.invoke(app, ["check", "--help"]).output
+    assert "--timeout" in help_text and "600" in help_text
+    negative = run(DATA / "class" / "S02.yaml", "--key", key_dir, "--timeout", "-1")
+    assert negative.exit_code == 2
+
+
+def test_a_gradebook_inside_the_feedback_folder_is_refused_before_grading(key_dir, tmp_path):
+    feedback = tmp_path / "fb"
+    result = run(DATA / "class" / "S01.yaml", "--key", key_dir, "--gradebook", feedback / "g.csv",
+                 "--feedback", feedback)
+    assert result.exit_code == 2 and "inside the feedback folder" in result.stderr
+    assert not feedback.exists()

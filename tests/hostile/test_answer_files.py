@@ -1,0 +1,255 @@
+"""Hostile answer files never stop a class: `robodyn check` as a user runs it (a bounded
+subprocess), one hostile file among good ones. The hostile file or item is reported, every
+other student is graded and right, and nothing is written outside the chosen outputs."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import stat
+from pathlib import Path
+
+import pytest
+
+from .conftest import assert_clean_error
+
+HERE = Path(__file__).resolve().parent
+KEY = HERE / "answers" / "key-box.yaml"
+UNIT = HERE.parents[1] / "exercises" / "unidad05"
+
+
+def _student(folder: Path, name: str, student: str, mass: str = "m", extra: str = "") -> Path:
+    path = folder / name
+    path.write_text(f"student: {{id: '{student}', name: 'N {student}'}}\nanswers:\n"
+                    f"  h-box: {{mass: '{mass}', numeric.mass: '2 kg'{extra}}}\n", encoding="utf-8")
+    return path
+
+
+def _tree(root: Path) -> set[str]:
+    return {str(p.relative_to(root)) for p in root.rglob("*")}
+
+
+class Run:
+    """A check of ``answers/`` (two good students, G1 and G2, plus what the test adds)."""
+
+    def __init__(self, tmp_path: Path):
+        self.root = tmp_path
+        self.answers = tmp_path / "answers"
+        self.answers.mkdir()
+        _student(self.answers, "g1.yaml", "G1")
+        _student(self.answers, "g2.yaml", "G2", mass="2*m")
+        self.out = tmp_path / "out"
+        self.gradebook = self.out / "grades.csv"
+        self.feedback = self.out / "fb"
+
+    def __call__(self, robodyn, *paths, extra=(), code=0):
+        before = _tree(self.root)
+        result = robodyn("check", *(str(p) for p in (paths or [self.answers])), "--key", str(KEY),
+                         "--gradebook", str(self.gradebook), "--feedback", str(self.feedback),
+                         "--format", "json", "--jobs", "2", *extra)
+        assert_clean_error(result, code=code)
+        if code:
+            return result, None
+        new = _tree(self.root) - before
+        assert all(p == "out" or p.startswith("out/") for p in new), new   # only the outputs
+        assert not [p for p in _tree(self.out) if ".tmp" in p or ".old" in p]
+        self.data = json.loads(result.stdout)
+        with open(self.gradebook, encoding="utf-8", newline="") as handle:
+            self.rows = list(csv.reader(handle))
+        return result, self.data
+
+    def errors_of(self, name: str) -> list[dict]:
+        return [e for e in self.data["errors"] if Path(e["file"]).name == name]
+
+    def assert_good_students_graded(self) -> None:
+        assert ["G1", "N G1", "h-box", "mass", "correct", "1", "1"] in self.rows
+        assert ["G1", "N G1", "h-box", "numeric.mass", "correct", "1", "1"] in self.rows
+        assert ["G2", "N G2", "h-box", "mass", "incorrect", "0", "1"] in self.rows
+        assert {"G1.md", "G2.md"} <= {p.name for p in self.feedback.iterdir()}
+
+
+@pytest.fixture
+def run(tmp_path):
+    return Run(tmp_path)
+
+
+# --------------------------------------------------------------------------- numbers
+
+@pytest.mark.parametrize("written", ["'1e400'", "'exp(1000)'", "'1e309'", ".nan", ".inf", "-.inf"])
+def test_numbers_that_are_not_finite_make_that_item_invalid(robodyn, run, written):
+    (run.answers / "h1.yaml").write_text(
+        f"student: {{id: H1, name: Hostile}}\nanswers:\n  h-box: {{mass: m, numeric.mass: {written}}}\n",
+        encoding="utf-8")
+    run(robodyn)
+    run.assert_good_students_graded()
+    assert ["H1", "Hostile", "h-box", "numeric.mass", "invalid", "0", "1"] in run.rows
+    assert ["H1", "Hostile", "h-box", "mass", "correct", "1", "1"] in run.rows
+    (hostile,) = [s for s in run.data["students"] if s["id"] == "H1"]
+    assert "finit" in hostile["items"][1]["feedback"]     # "no es un número finito" (a reason)
+
+
+# --------------------------------------------------------------------------- files that cannot be read
+
+LAUGHS = "".join(f"{x}: &{x} [" + ",".join([f"*{p}"] * 9) + "]\n"
+                 for p, x in zip("abcdefgh", "bcdefghi"))
+
+HOSTILE_YAML = {
+    "control.yaml": ("student: {id: C1, name: \"Ctl\"}\nanswers:\n  h-box: {mass: \"m\x07\"}\n", 3),
+    "recursive.yaml": ("student: {id: R1}\nanswers: &x {h-box: *x}\n", None),
+    "deep.yaml": ("student: {id: D1}\nanswers: {h-box: {mass: " + "[" * 20000 + "]" * 20000 + "}}\n", None),
+    "laughs.yaml": ("student: {id: L1}\na: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n" + LAUGHS
+                    + "answers: {h-box: {mass: *i}}\n", None),
+}
+
+
+@pytest.mark.parametrize("name", sorted(HOSTILE_YAML))
+def test_a_file_that_cannot_be_read_is_that_files_error(robodyn, run, name):
+    text, line = HOSTILE_YAML[name]
+    (run.answers / name).write_text(text, encoding="utf-8")
+    run(robodyn)
+    run.assert_good_students_graded()
+    (error,) = run.errors_of(name)
+    assert error["message"]
+    if line is not None:
+        assert error["line"] == line and "U+0007" in error["message"]
+    assert [s["id"] for s in run.data["students"]] == ["G1", "G2"]
+
+
+def test_a_fifo_or_a_device_named_as_answers_is_an_error_not_a_hang(robodyn, run):
+    fifo = run.root / "pipe.yaml"
+    os.mkfifo(fifo)
+    run(robodyn, run.answers, fifo, "/dev/null")
+    run.assert_good_students_graded()
+    messages = {Path(e["file"]).name: e["message"] for e in run.data["errors"]}
+    assert "not a regular file" in messages["pipe.yaml"] and "not a regular file" in messages["null"]
+
+
+def test_a_file_over_the_size_limit_is_refused(robodyn, run):
+    big = run.answers / "big.yaml"
+    big.write_text("student: {id: B1}\nanswers: {h-box: {mass: m}}\n#" + "x" * (5 * 2 ** 20) + "\n",
+                   encoding="utf-8")
+    run(robodyn)
+    run.assert_good_students_graded()
+    (error,) = run.errors_of("big.yaml")
+    assert "larger than 5 MiB" in error["message"]
+
+
+# --------------------------------------------------------------------------- a class CSV
+
+def _class_csv(path: Path, rows: list[list[str]]) -> Path:
+    with open(path, "w", encoding="utf-8", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["student_id", "student_name", "exercise", "item", "answer"])
+        writer.writerows(rows)
+    return path
+
+
+def test_gradebook_cells_cannot_run_as_formulas(robodyn, run):
+    _class_csv(run.answers / "class.csv", [
+        ["=HYPERLINK(\"http://x\")", "@SUM(A1)", "h-box", "mass", "m"],
+        ["-0.5", "+cmd|' /C calc'!A0", "h-box", "mass", "m"],
+        ["T1", "\tTab", "h-box", "mass", "m"]])
+    run(robodyn)
+    run.assert_good_students_graded()
+    assert ["'=HYPERLINK(\"http://x\")", "'@SUM(A1)", "h-box", "mass", "correct", "1", "1"] in run.rows
+    assert ["-0.5", "'+cmd|' /C calc'!A0", "h-box", "mass", "correct", "1", "1"] in run.rows
+    assert ["T1", "Tab", "h-box", "mass", "correct", "1", "1"] in run.rows    # names are stripped
+
+
+def test_one_huge_csv_cell_invalidates_its_row_only(robodyn, run):
+    _class_csv(run.answers / "class.csv", [
+        ["C1", "Big", "h-box", "mass", "m" + " + m" * 40000],
+        ["C1", "Big", "h-box", "numeric.mass", "2"],
+        ["C2", "Fine", "h-box", "mass", "m"]])
+    run(robodyn)
+    run.assert_good_students_graded()
+    assert ["C1", "Big", "h-box", "mass", "invalid", "0", "1"] in run.rows
+    assert ["C1", "Big", "h-box", "numeric.mass", "correct", "1", "1"] in run.rows
+    assert ["C2", "Fine", "h-box", "mass", "correct", "1", "1"] in run.rows
+
+
+def test_a_control_character_in_a_csv_row_rejects_that_row(robodyn, run):
+    _class_csv(run.answers / "class.csv", [["C1", "Bell\x07", "h-box", "mass", "m"],
+                                           ["C2", "Fine", "h-box", "mass", "m"]])
+    run(robodyn)
+    run.assert_good_students_graded()
+    (error,) = run.errors_of("class.csv")
+    assert error["line"] == 2 and "U+0007" in error["message"]
+    assert ["C2", "Fine", "h-box", "mass", "correct", "1", "1"] in run.rows
+    assert not [row for row in run.rows if row[0] == "C1"]
+
+
+# --------------------------------------------------------------------------- feedback documents
+
+def test_student_text_cannot_inject_into_the_feedback(robodyn, run):
+    path = run.answers / "evil.yaml"
+    path.write_text("student: {id: E1, name: \"# Boss <script>alert(1)</script> $\\\\input{/etc/passwd}$\"}\n"
+                    "answers:\n  h-box: {mass: \"m\"}\n", encoding="utf-8")
+    run(robodyn)
+    run.assert_good_students_graded()
+    document = (run.feedback / "E1.md").read_text(encoding="utf-8")
+    first = document.splitlines()[0]
+    assert first.startswith("# ") and "\\# Boss" in first
+    assert "<script>" not in document and "\\<script\\>" in document
+    assert "$\\input" not in document and "\\$\\\\input\\{/etc/passwd\\}\\$" in document
+
+
+def test_long_and_path_like_ids_give_bounded_files_inside_the_folder(robodyn, run):
+    for n, student in enumerate(["x" * 300, "x" * 300 + "y", "../up", "a/b", "ñ" * 200]):
+        _student(run.answers, f"id{n}.yaml", student)
+    run(robodyn)
+    run.assert_good_students_graded()
+    names = sorted(p.name for p in run.feedback.iterdir())
+    assert len(names) == 7 and all(len(n.encode()) <= 114 for n in names)
+    assert "_up.md" in names and "a_b.md" in names
+    assert sum(n.startswith("x" * 100 + "-") for n in names) == 2
+    assert not (run.root / "up.md").exists() and not (run.out / "up.md").exists()
+    assert len(run.data["students"]) == 7
+
+
+def test_the_same_id_in_two_files_is_graded_once_and_reported(robodyn, run):
+    _student(run.answers, "z-again.yaml", "G1", mass="3*m")
+    run(robodyn)
+    run.assert_good_students_graded()
+    assert [row[0] for row in run.rows[1:]].count("G1") == 2          # mass and numeric.mass, once
+    (error,) = run.errors_of("z-again.yaml")
+    assert "g1.yaml" in error["message"] and "only the first" in error["message"]
+
+
+# --------------------------------------------------------------------------- output paths
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="only root can replace /dev/null")
+def test_a_device_as_gradebook_is_refused_and_left_alone(robodyn, run):
+    result = robodyn("check", str(run.answers), "--key", str(KEY), "--gradebook", "/dev/null")
+    assert_clean_error(result, code=2, says="regular file")
+    assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
+
+
+def test_outputs_never_nest_or_hit_the_inputs(robodyn, run):
+    fb = run.root / "fb"
+    result = robodyn("check", str(run.answers), "--key", str(KEY), "--gradebook", str(fb / "X.md"),
+                     "--feedback", str(fb))
+    assert_clean_error(result, code=2, says="inside the feedback folder")
+    result = robodyn("check", str(run.answers), "--key", str(KEY), "--feedback", str(run.answers))
+    assert_clean_error(result, code=2, says="cannot hold an input")
+    assert sorted(p.name for p in run.answers.iterdir()) == ["g1.yaml", "g2.yaml"]
+    assert not fb.exists() and sorted(p.name for p in run.root.iterdir()) == ["answers"]
+
+
+def test_the_feedback_folder_is_replaced_whole(robodyn, run):
+    run.feedback.mkdir(parents=True)
+    (run.feedback / "gone.md").write_text("old", encoding="utf-8")
+    run(robodyn)
+    assert sorted(p.name for p in run.feedback.iterdir()) == ["G1.md", "G2.md"]
+    assert sorted(p.name for p in run.out.iterdir()) == ["fb", "grades.csv"]
+
+
+# --------------------------------------------------------------------------- the command's time limit
+
+def test_the_command_timeout_names_the_stage_and_exits_3(robodyn, run):
+    result = robodyn("check", str(run.answers), "--key", str(UNIT / "u05-e11.yaml"), "--timeout", "1",
+                     "--gradebook", str(run.gradebook))
+    assert_clean_error(result, code=3, says="time limit of 1 s reached while solving the key u05-e11")
+    assert result.stderr.count("error:") == 1
+    assert not run.out.exists()
