@@ -11,13 +11,16 @@ link or TeX.
 from __future__ import annotations
 
 import functools
+from typing import TYPE_CHECKING
 
 import jinja2
 
-from robodyn.solvers.checking.results import ItemResult, StudentResult
 from robodyn.templates.feedback_text import describe, describe_all, escape_markdown, words
 from robodyn.templates.messages import TEMPLATES, fill
 from robodyn.templates.notation import joint_indices, latex
+
+if TYPE_CHECKING:  # the results are only read here (and the checking package imports this one)
+    from robodyn.solvers.checking.results import ItemResult, StudentResult
 
 __all__ = ["feedback_markdown", "score_text"]
 

@@ -17,16 +17,18 @@ one ``<<name>>`` filler.
 from __future__ import annotations
 
 import re
-from typing import Any, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 import sympy as sp
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.pretty.pretty_symbology import pretty_symbol
 from sympy.printing.str import StrPrinter
 
-from robodyn.solvers.checking.diagnosis import Diagnosis
 from robodyn.templates.messages import catalog, fill
 from robodyn.templates.notation import _factor_rank, _trig_subscript, joint_indices, latex, symbol_parts
+
+if TYPE_CHECKING:  # only read here (and the checking package imports this module)
+    from robodyn.solvers.checking.diagnosis import Diagnosis
 
 __all__ = ["words", "describe", "describe_all", "entry_name", "line_text", "escape_markdown"]
 

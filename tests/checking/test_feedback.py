@@ -40,3 +40,16 @@ def test_student_text_cannot_inject_markdown_html_or_tex():
 
 def test_scores_read_like_a_teacher_writes_them():
     assert [score_text(v) for v in (9.0, 2 / 3, 0.5, 0)] == ["9", "0.6667", "0.5", "0"]
+
+
+def test_every_checking_module_imports_first_in_a_fresh_interpreter():
+    # the checking package imports the templates that word it; neither may need the other first
+    import subprocess
+    import sys
+    modules = ["robodyn.templates.feedback", "robodyn.templates.feedback_text", "robodyn.templates.messages",
+               *(f"robodyn.solvers.checking.{name}" for name in (
+                   "answers", "batch", "check", "diagnosis", "judge", "keys", "numeric", "outputs",
+                   "report", "results", "sampler", "targets"))]
+    for module in modules:
+        done = subprocess.run([sys.executable, "-c", f"import {module}"], capture_output=True, text=True)
+        assert done.returncode == 0, (module, done.stderr[-500:])
