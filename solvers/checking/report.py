@@ -70,7 +70,8 @@ def report_to_data(report: CheckReport, lang: str = "es") -> dict[str, Any]:
 
 def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[Path] = ()) -> None:
     """One row per graded item, UTF-8 CSV with a header, written atomically (never over
-    one of ``protect``, the input files)."""
+    one of ``protect``, the input files, nor over a device, FIFO or folder)."""
+    check_outputs(Path(path), None, protect)
     buffer = io.StringIO(newline="")
     writer = csv.writer(buffer)
     writer.writerow(GRADEBOOK_COLUMNS)

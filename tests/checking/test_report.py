@@ -3,6 +3,10 @@
 from __future__ import annotations
 
 import csv
+import os
+import stat
+
+import pytest
 
 from robodyn.solvers.checking.answers import FileError
 from robodyn.solvers.checking.diagnosis import Diagnosis
@@ -10,6 +14,7 @@ from robodyn.solvers.checking.report import (
     feedback_file_names, neutralised, report_to_data, write_feedback, write_gradebook,
 )
 from robodyn.solvers.checking.results import CheckReport, ItemResult, StudentResult
+from robodyn.solvers.errors import OutputError
 
 
 def _report(*students):
@@ -42,6 +47,19 @@ def test_the_gradebook_neutralises_student_text(tmp_path):
     rows = list(csv.reader(path.open(encoding="utf-8", newline="")))
     assert rows[1][:2] == ["'=cmd|' /C calc'!A0", "'@SUM(1)"]
     assert rows[2][:2] == ["-0.5", "Ana"] and rows[2][5:] == ["0.6667", "1"]
+
+
+def test_the_gradebook_is_never_written_over_a_fifo_or_an_input(tmp_path):
+    fifo = tmp_path / "grades.csv"
+    os.mkfifo(fifo)
+    with pytest.raises(OutputError, match="regular file"):
+        write_gradebook(fifo, _report(_student("A1")))
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
+    answer = tmp_path / "a.yaml"
+    answer.write_text("x", encoding="utf-8")
+    with pytest.raises(OutputError, match="input file"):
+        write_gradebook(answer, _report(_student("A1")), protect=[answer])
+    assert answer.read_text(encoding="utf-8") == "x"
 
 
 def test_feedback_names_are_bounded_safe_and_unique():
