@@ -43,6 +43,15 @@ def _init_worker(keys: Mapping[str, AnswerKey], settings: Settings) -> None:
     _worker_keys, _worker_settings = keys, settings
 
 
+def _init_process(keys: Mapping[str, AnswerKey], settings: Settings) -> None:
+    """A forked worker: forget the limits it inherited (the command's limit is the parent's
+    to enforce; a copy here would fire in the worker and come back as a foreign exception)."""
+    from robodyn.solvers import time_limit as limits
+    limits._active.clear()
+    limits._stages.clear()
+    _init_worker(keys, settings)
+
+
 def _source(task: Task) -> str:
     return task.source if isinstance(task, StudentAnswers) else str(task)
 
@@ -73,7 +82,7 @@ def _pool_round(tasks: Sequence[Task], indices: Sequence[int], outcomes: list, j
                 keys: Mapping[str, AnswerKey], settings: Settings,
                 advance: Callable[[], None]) -> list[int]:
     """Grade ``indices`` in one pool; returns those lost because a worker died."""
-    pool = ProcessPoolExecutor(max_workers=min(jobs, len(indices)), initializer=_init_worker,
+    pool = ProcessPoolExecutor(max_workers=min(jobs, len(indices)), initializer=_init_process,
                                initargs=(dict(keys), settings))
     lost: list[int] = []
     finished = False

@@ -9,7 +9,8 @@ import pytest
 
 from robodyn.solvers.checking import batch
 from robodyn.solvers.checking.batch import check_batch
-from robodyn.solvers.time_limit import current_stage
+from robodyn.solvers.checking.answers import FileError
+from robodyn.solvers.time_limit import command_time_limit, current_stage
 
 
 def _answer(folder: Path, name: str, student: str, text: str = "m1 + m2 + m3") -> Path:
@@ -84,3 +85,16 @@ def test_each_file_is_graded_as_a_named_stage(tmp_path, keys, monkeypatch):
     monkeypatch.setattr(batch, "check_student", spy)
     check_batch([path], keys, jobs=1)
     assert seen == [f"grading {path}"]
+
+
+def test_workers_do_not_inherit_the_commands_time_limit(tmp_path, keys, monkeypatch):
+    from robodyn.solvers import time_limit as limits
+
+    def report_limits(path):   # runs in the forked worker: what limits does it carry?
+        return [], [FileError(str(path), None, f"limits={len(limits._active)} stages={len(limits._stages)}")]
+
+    monkeypatch.setattr(batch, "read_answers", report_limits)
+    files = [_answer(tmp_path, f"{n}.yaml", f"S{n}") for n in range(2)]
+    with command_time_limit(600):
+        report = check_batch(files, keys, jobs=2)
+    assert [e.message for e in report.errors] == ["limits=0 stages=0"] * 2
