@@ -253,3 +253,20 @@ def test_the_command_timeout_names_the_stage_and_exits_3(robodyn, run):
     assert_clean_error(result, code=3, says="time limit of 1 s reached while solving the key u05-e11")
     assert result.stderr.count("error:") == 1
     assert not run.out.exists()
+
+
+def test_a_timeout_while_grading_names_the_file_and_leaves_no_outputs(robodyn, run):
+    # each answer spends about its 1 s diagnosis budget: a file of 13 takes far more than 4 s
+    slow = "(" + " + ".join(f"m*a^{n % 5 + 1}*sin(b)^{n % 7 + 1}" for n in range(100)) + ")^2"
+    items = ["mass", *(f"center_of_mass.{i}" for i in (1, 2, 3)),
+             *(f"inertia_com.{i}.{j}" for i in (1, 2, 3) for j in (1, 2, 3))]
+    files = []
+    for n in range(3):
+        files.append(run.answers / f"slow{n}.yaml")
+        files[-1].write_text(f"student: {{id: S{n}}}\nanswers:\n  h-box:\n"
+                             + "".join(f"    {item}: '{slow}'\n" for item in items), encoding="utf-8")
+    result = robodyn("check", *map(str, files), "--key", str(KEY), "--timeout", "4", "--jobs", "2",
+                     "--gradebook", str(run.gradebook), "--feedback", str(run.feedback))
+    assert_clean_error(result, code=3, says=f"time limit of 4 s reached while grading {files[0]}")
+    assert result.stderr.count("error:") == 1
+    assert not run.out.exists()

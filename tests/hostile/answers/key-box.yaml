@@ -2,10 +2,10 @@
 id: h-box
 kind: body
 title: "Box"
-statement: "Mass and centre of mass of a box."
+statement: "Mass, centre of mass and inertia tensor of a box."
 body:
   shape: cuboid
   dimensions: {x: a, y: b, z: c}
   mass: m
-want: [mass, center_of_mass]
+want: [mass, center_of_mass, inertia_com]
 values: {a: 1, b: 2, c: 3, m: 2}
