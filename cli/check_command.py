@@ -43,7 +43,7 @@ def register(app: typer.Typer) -> None:
         answers: Annotated[List[Path], typer.Argument(help="Answer files (YAML, one per student, or class CSV) or folders of them.")],
         key: Annotated[List[Path], typer.Option("--key", "-k", help="Exercise files or folders: the answer key (solved once).")] = [],  # noqa: B006
         gradebook: Annotated[Optional[Path], typer.Option("--gradebook", help="Write a CSV: student_id, student_name, exercise, item, verdict, score, max_score.")] = None,
-        feedback: Annotated[Optional[Path], typer.Option("--feedback", help="Folder for one Markdown feedback document per student (<student_id>.md).")] = None,
+        feedback: Annotated[Optional[Path], typer.Option("--feedback", help="Folder for one Markdown feedback document per student (<student_id>.md), replaced as a whole.")] = None,
         format: Annotated[CheckFormat, typer.Option("--format", "-f", help="table: a table on the terminal; json: the JSON contract.")] = CheckFormat.table,
         jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", min=1, help="Processes checking files at once (default: the number of CPUs).")] = None,
         lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the feedback.")] = Language.es,

@@ -44,10 +44,20 @@ def _code(text: str) -> str:
     return " ".join(text.replace("`", "'").splitlines())
 
 
+def _latex(item: ItemResult) -> str | None:
+    """The parsed answer in textbook LaTeX; None (shown as written) if it cannot be printed."""
+    if item.parsed is None:
+        return None
+    try:
+        return latex(item.parsed, joints=joint_indices(item.joints))
+    except Exception:  # noqa: BLE001 - one answer that cannot be printed never loses the documents
+        return None
+
+
 def _item(item: ItemResult, lang: str, verdicts) -> dict:
     return {"path": _code(item.item), "verdict": verdicts[item.verdict],
             "score": score_text(item.score), "max_score": score_text(item.max_score),
-            "latex": None if item.parsed is None else latex(item.parsed, joints=joint_indices(item.joints)),
+            "latex": _latex(item),
             "code": _code(item.answer),
             "diagnoses": [describe(d, lang, "latex", item.joints) for d in item.diagnoses],
             "note": describe_all(item.notes, lang, "latex", item.joints) if item.notes else ""}

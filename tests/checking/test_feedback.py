@@ -38,6 +38,15 @@ def test_student_text_cannot_inject_markdown_html_or_tex():
     assert "`'x'  # owned`" in text and "\n# owned" not in text
 
 
+def test_an_answer_that_cannot_be_printed_in_latex_is_shown_as_written():
+    class Unprintable(sp.Symbol):
+        def _latex(self, printer):
+            raise RecursionError("too deep")
+
+    text = feedback_markdown(_student(answer="m1 + x", parsed=Unprintable("x")), "en")
+    assert "`m1 + x`" in text and "$$" not in text
+
+
 def test_scores_read_like_a_teacher_writes_them():
     assert [score_text(v) for v in (9.0, 2 / 3, 0.5, 0)] == ["9", "0.6667", "0.5", "0"]
 
