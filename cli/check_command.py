@@ -55,6 +55,7 @@ def register(app: typer.Typer) -> None:
             write_feedback, write_gradebook,
         )
         from robodyn.solvers.time_limit import command_time_limit, stage
+        from robodyn.templates.feedback_text import printable
 
         if not key:
             raise ExerciseError(None, "no answer key: give --key with exercise files or folders",
@@ -83,7 +84,7 @@ def register(app: typer.Typer) -> None:
         else:
             _print_table(report, lang.value)
             for error in report.errors:
-                typer.echo(f"error: {error}", err=True)
+                typer.echo(f"error: {printable(str(error))}", err=True)
 
 
 class _progress:
@@ -119,7 +120,7 @@ def _print_table(report, lang: str) -> None:
     from rich.table import Table
 
     from robodyn.templates.feedback import score_text
-    from robodyn.templates.feedback_text import describe_all, words
+    from robodyn.templates.feedback_text import describe_all, printable, words
 
     prose = words(lang)
     heading, verdicts = prose["check_table"], prose["verdicts"]
@@ -132,9 +133,10 @@ def _print_table(report, lang: str) -> None:
             remarks = "; ".join(filter(None, (describe_all(item.diagnoses, lang, "text", item.joints),
                                               describe_all(item.notes, lang, "text", item.joints))))
             style = _VERDICT_STYLE[item.verdict]
-            table.add_row(escape(who) if n == 0 else "", escape(item.exercise), escape(item.item),
+            table.add_row(escape(printable(who)) if n == 0 else "", escape(printable(item.exercise)),
+                          escape(printable(item.item)),
                           f"[{style}]{verdicts[item.verdict]}[/{style}]",
-                          f"{score_text(item.score)}/{score_text(item.max_score)}", escape(remarks))
+                          f"{score_text(item.score)}/{score_text(item.max_score)}", escape(printable(remarks)))
         table.add_row("", "", f"[bold]{heading['total']}[/bold]", "",
                       f"[bold]{score_text(student.score)}/{score_text(student.max_score)}[/bold]", "",
                       end_section=True)

@@ -30,15 +30,21 @@ from robodyn.templates.notation import _factor_rank, _trig_subscript, joint_indi
 if TYPE_CHECKING:  # only read here (and the checking package imports this module)
     from robodyn.solvers.checking.diagnosis import Diagnosis
 
-__all__ = ["words", "describe", "describe_all", "entry_name", "line_text", "escape_markdown"]
+__all__ = ["words", "describe", "describe_all", "entry_name", "line_text", "escape_markdown", "printable"]
 
 _MARKDOWN_SPECIAL = re.compile(r"([\\`*_{}\[\]<>#$|~&])")
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
 
 
 def words(lang: str) -> Mapping[str, Any]:
     """The prose of ``robodyn check`` in ``lang``: ``feedback`` sentences, ``verdicts``,
     ``feedback_document`` and ``check_table`` words."""
     return catalog(lang)
+
+
+def printable(text: str) -> str:
+    """Text for a terminal: control characters (escape sequences) shown as U+FFFD."""
+    return _CONTROL.sub("\ufffd", text)
 
 
 def escape_markdown(text: str) -> str:

@@ -228,8 +228,23 @@ def _read_yaml(text: str, name: str) -> StudentAnswers:
             line = lines.get(path)
             answer, problem = _answer_text(value, scalars.get((str(exercise), str(item))))
             items.append(AnswerItem(str(exercise), str(item), answer, line, problem))
-    return StudentAnswers(id=str(student["id"]), name=str(student.get("name") or ""),
-                          source=name, items=tuple(items))
+    result = StudentAnswers(id=str(student["id"]), name=str(student.get("name") or ""),
+                            source=name, items=tuple(items))
+    _refuse_control(result, lines, name)
+    return result
+
+
+def _refuse_control(student: StudentAnswers, lines, name: str) -> None:
+    """A control character written as a YAML escape (``"\\e[2J"``) is refused like a raw one:
+    it would reach terminals, gradebooks and documents."""
+    fields = [("student.id", student.id, ("student", "id")), ("student.name", student.name, ("student", "name"))]
+    fields += [(f"answers.{i.exercise}.{i.item}", f"{i.exercise}{i.item}{i.answer}", None) for i in student.items]
+    for key, text, path in fields:
+        control = _CONTROL.search(text)
+        if control:
+            line = lines.get(path) if path else next((i.line for i in student.items
+                                                      if key == f"answers.{i.exercise}.{i.item}"), None)
+            raise ExerciseError(key, _control_message(control), file=name, line=line)
 
 
 def _answer_text(value: object, written: str | None) -> tuple[str, str | None]:

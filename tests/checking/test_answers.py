@@ -87,3 +87,11 @@ def test_folders_expand_to_answer_files_and_skip_exercise_files():
 def test_a_missing_path_is_an_error():
     with pytest.raises(ExerciseError, match="no such file"):
         answer_files([DATA / "nowhere.yaml"])
+
+
+def test_a_control_character_written_as_a_yaml_escape_is_refused(tmp_path):
+    path = tmp_path / "esc.yaml"
+    path.write_text('student: {id: A1, name: "x\\e]0;title\\a"}\nanswers:\n  e1: {tau.1: "m"}\n',
+                    encoding="utf-8")
+    students, errors = read_answers(path)
+    assert students == [] and [(e.line, "U+001B" in e.message) for e in errors] == [(1, True)]

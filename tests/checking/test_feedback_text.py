@@ -6,7 +6,9 @@ from __future__ import annotations
 import sympy as sp
 
 from robodyn.solvers.checking.diagnosis import Diagnosis
-from robodyn.templates.feedback_text import describe, describe_all, entry_name, escape_markdown, line_text, words
+from robodyn.templates.feedback_text import (
+    describe, describe_all, entry_name, escape_markdown, line_text, printable, words,
+)
 
 m1, m3, g, L3, l3 = sp.symbols("m1 m3 g L3 l3", positive=True)
 theta2, theta3, d1_ddot = sp.symbols("theta2 theta3 d1_ddot", real=True)
@@ -56,3 +58,7 @@ def test_escape_markdown_neutralises_headings_html_math_and_line_breaks():
     assert escape_markdown("Ana López") == "Ana López"
     assert escape_markdown("# x\n## y") == "\\# x \\#\\# y"
     assert escape_markdown("[a](http://x) & `b`") == "\\[a\\](http://x) \\& \\`b\\`"
+
+
+def test_printable_text_carries_no_terminal_escape_sequences():
+    assert printable("Ana\x1b[2J\x07 López\tx") == "Ana\ufffd[2J\ufffd López\tx"

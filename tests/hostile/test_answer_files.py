@@ -95,7 +95,8 @@ LAUGHS = "".join(f"{x}: &{x} [" + ",".join([f"*{p}"] * 9) + "]\n"
                  for p, x in zip("abcdefgh", "bcdefghi"))
 
 HOSTILE_YAML = {
-    "control.yaml": ("student: {id: C1, name: \"Ctl\"}\nanswers:\n  h-box: {mass: \"m\x07\"}\n", 3),
+    "control.yaml": ("student: {id: C1, name: \"Ctl\"}\nanswers:\n  h-box: {mass: \"m\x07\"}\n", (3, "U+0007")),
+    "escaped.yaml": ("student: {id: \"E\\e[2J\", name: x}\nanswers:\n  h-box: {mass: m}\n", (1, "U+001B")),
     "recursive.yaml": ("student: {id: R1}\nanswers: &x {h-box: *x}\n", None),
     "deep.yaml": ("student: {id: D1}\nanswers: {h-box: {mass: " + "[" * 20000 + "]" * 20000 + "}}\n", None),
     "laughs.yaml": ("student: {id: L1}\na: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n" + LAUGHS
@@ -105,14 +106,14 @@ HOSTILE_YAML = {
 
 @pytest.mark.parametrize("name", sorted(HOSTILE_YAML))
 def test_a_file_that_cannot_be_read_is_that_files_error(robodyn, run, name):
-    text, line = HOSTILE_YAML[name]
+    text, line = HOSTILE_YAML[name]    # line: (line, what the message names) when it has one
     (run.answers / name).write_text(text, encoding="utf-8")
     run(robodyn)
     run.assert_good_students_graded()
     (error,) = run.errors_of(name)
     assert error["message"]
     if line is not None:
-        assert error["line"] == line and "U+0007" in error["message"]
+        assert (error["line"], line[1] in error["message"]) == (line[0], True)
     assert [s["id"] for s in run.data["students"]] == ["G1", "G2"]
 
 
