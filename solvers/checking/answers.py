@@ -137,6 +137,10 @@ def read_answers(path: str | Path) -> tuple[list[StudentAnswers], list[FileError
                                       "(aliases that expand too far?)")]
 
 
+def _size_text(size: int) -> str:
+    return f"{size // 2 ** 20} MiB" if size % 2 ** 20 == 0 else f"{size} bytes"
+
+
 def _read_bytes(path: Path) -> bytes:
     """The file's bytes; OSError for anything that is not a regular file within the limit."""
     info = os.stat(path)
@@ -144,7 +148,7 @@ def _read_bytes(path: Path) -> bytes:
         raise IsADirectoryError(0, "a folder") if stat.S_ISDIR(info.st_mode) \
             else OSError(0, "not a regular file (a FIFO, socket or device)")
     if info.st_size > MAX_ANSWER_BYTES:
-        raise OSError(0, f"larger than {MAX_ANSWER_BYTES // 2 ** 20} MiB")
+        raise OSError(0, f"larger than {_size_text(MAX_ANSWER_BYTES)}")
     # O_NONBLOCK: a FIFO swapped in after the check cannot make open() wait for a writer
     handle = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     with os.fdopen(handle, "rb") as stream:
@@ -152,7 +156,7 @@ def _read_bytes(path: Path) -> bytes:
             raise OSError(0, "not a regular file (a FIFO, socket or device)")
         raw = stream.read(MAX_ANSWER_BYTES + 1)
     if len(raw) > MAX_ANSWER_BYTES:
-        raise OSError(0, f"larger than {MAX_ANSWER_BYTES // 2 ** 20} MiB")
+        raise OSError(0, f"larger than {_size_text(MAX_ANSWER_BYTES)}")
     return raw
 
 

@@ -95,3 +95,52 @@ def test_a_control_character_written_as_a_yaml_escape_is_refused(tmp_path):
                     encoding="utf-8")
     students, errors = read_answers(path)
     assert students == [] and [(e.line, "U+001B" in e.message) for e in errors] == [(1, True)]
+
+
+def test_a_fifo_is_refused_without_waiting_for_a_writer(tmp_path):
+    import os
+    fifo = tmp_path / "pipe.yaml"
+    os.mkfifo(fifo)
+    students, errors = read_answers(fifo)
+    assert students == [] and "not a regular file" in errors[0].message
+
+
+def test_a_file_over_the_size_limit_is_refused(tmp_path, monkeypatch):
+    from robodyn.solvers.checking import answers
+    monkeypatch.setattr(answers, "MAX_ANSWER_BYTES", 64)
+    path = tmp_path / "big.yaml"
+    path.write_text("student: {id: A1}\nanswers: {e1: {tau.1: m}}\n" + "#" * 64, encoding="utf-8")
+    assert read_answers(path)[1][0].message == "cannot be read (larger than 64 bytes)"
+
+
+def test_infinite_yaml_numbers_are_no_answers(tmp_path):
+    path = tmp_path / "nan.yaml"
+    path.write_text("student: {id: A1}\nanswers:\n  e1: {numeric.mass: .nan, numeric.x: -.inf, numeric.y: 1.5}\n",
+                    encoding="utf-8")
+    (student,), errors = read_answers(path)
+    assert errors == []
+    assert [(i.answer, i.problem) for i in student.items] == [
+        ("", ".nan is not a finite number"), ("", "-.inf is not a finite number"), ("1.5", None)]
+
+
+def test_a_huge_csv_cell_is_that_items_problem_and_the_class_is_read(tmp_path):
+    path = tmp_path / "class.csv"
+    path.write_text("student_id,student_name,exercise,item,answer\n"
+                    f"S1,Ana,e1,tau.1,{'m' * 200_000}\nS1,Ana,e1,tau.2,m\nS2,Bea,e1,tau.1,m\n"
+                    f"S3,{'x' * 200_000},e1,tau.1,m\n", encoding="utf-8")
+    students, errors = read_answers(path)
+    assert [s.id for s in students] == ["S1", "S2"]
+    assert [(i.item, i.answer, bool(i.problem)) for i in students[0].items] == [("tau.1", "", True),
+                                                                               ("tau.2", "m", False)]
+    assert [(e.line, e.message) for e in errors] == [(5, "the student_name cell is longer than 131072 characters")]
+
+
+def test_reading_one_file_is_bounded_in_time(tmp_path, monkeypatch):
+    from robodyn.solvers.checking import answers
+    monkeypatch.setattr(answers, "READ_SECONDS", 0.05)
+    laughs = "".join(f"{x}: &{x} [" + ",".join([f"*{p}"] * 9) + "]\n" for p, x in zip("abcdefgh", "bcdefghi"))
+    path = tmp_path / "laughs.yaml"
+    path.write_text("student: {id: L1}\na: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n" + laughs
+                    + "answers: {e1: {tau.1: *i}}\n", encoding="utf-8")
+    students, errors = read_answers(path)
+    assert students == [] and "takes more than 0.05 s" in errors[0].message
