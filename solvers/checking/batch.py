@@ -7,8 +7,9 @@ big class still spreads over the workers.
 
 Nothing one file does stops the batch: any exception while reading or grading a file is
 that file's :class:`~robodyn.solvers.checking.answers.FileError`; a worker process that
-dies (out of memory, a crash) is replaced, the files it may have been grading are graded
-again one per process, and the one that kills its process again is reported. The same
+dies (out of memory, a crash) is replaced: the files it may have been grading are graded
+again, each suspect alone in a process first, and one that kills its process alone is
+reported. The same
 student id in two files is graded once: the first file in path order (the order the
 files are given, folders sorted) is graded, each later one is an error naming the file
 that was graded. Each file is graded as the stage ``grading <file>`` of the command's
@@ -111,12 +112,17 @@ def _pool_round(tasks: Sequence[Task], indices: Sequence[int], outcomes: list, j
 
 
 def _pooled(tasks: Sequence[Task], keys, settings, jobs: int, advance) -> list[Outcome]:
+    """Pool rounds until every task has an outcome. After a round that lost tasks (a worker
+    died), the first lost task runs alone -- dying again names it -- and the rest in a new pool."""
     outcomes: list = [None] * len(tasks)
-    lost = _pool_round(tasks, range(len(tasks)), outcomes, jobs, keys, settings, advance)
-    for n in lost:  # each suspect alone: a second death names the file
+    pending = _pool_round(tasks, range(len(tasks)), outcomes, jobs, keys, settings, advance)
+    while pending:
+        n, pending = pending[0], pending[1:]
         if _pool_round(tasks, [n], outcomes, 1, keys, settings, advance):
             outcomes[n] = _died(tasks[n])
             advance()
+        if pending:
+            pending = _pool_round(tasks, pending, outcomes, jobs, keys, settings, advance)
     return outcomes
 
 

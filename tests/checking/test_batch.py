@@ -73,6 +73,23 @@ def test_a_worker_that_dies_is_replaced_and_its_file_reported(tmp_path, keys, mo
     assert error.file == str(files[1]) and "died" in error.message
 
 
+def test_two_deadly_files_among_many_are_both_reported_and_the_rest_graded(tmp_path, keys, monkeypatch):
+    files = [_answer(tmp_path, f"s{n:02}.yaml", f"S{n}") for n in range(8)]
+    files[2] = _answer(tmp_path, "die-a.yaml", "D1")
+    files[6] = _answer(tmp_path, "die-b.yaml", "D2")
+    real = batch.read_answers
+
+    def deadly(path):
+        if Path(path).name.startswith("die"):
+            os._exit(9)
+        return real(path)
+
+    monkeypatch.setattr(batch, "read_answers", deadly)
+    report = check_batch(files, keys, jobs=2)
+    assert [s.id for s in report.students] == ["S0", "S1", "S3", "S4", "S5", "S7"]
+    assert [Path(e.file).name for e in report.errors] == ["die-a.yaml", "die-b.yaml"]
+
+
 def test_each_file_is_graded_as_a_named_stage(tmp_path, keys, monkeypatch):
     path = _answer(tmp_path, "ana.yaml", "A1")
     seen = []
