@@ -41,13 +41,24 @@ def _decoded(element: ET.Element) -> ET.Element:
     return element
 
 
+def _element(latex: str) -> ET.Element:
+    """latex2mathml's ``<math>``; math it cannot read (``\\frac`` alone, a lone ``^``, from
+    an exercise file) is shown as its text rather than stopping the document."""
+    try:
+        return _decoded(convert_to_element(latex))
+    except Exception:   # latex2mathml raises many kinds of errors, all on unreadable math
+        math = ET.Element("math", {"xmlns": _NS, "display": "inline"})
+        ET.SubElement(math, "mtext").text = latex
+        return math
+
+
 def _children(latex: str) -> list[ET.Element]:
-    return list(_decoded(convert_to_element(latex))) if latex.strip() else []
+    return list(_element(latex)) if latex.strip() else []
 
 
 def inline_mathml(latex: str) -> str:
     """One ``<math>`` element for inline math."""
-    return ET.tostring(_decoded(convert_to_element(latex)), encoding="unicode")
+    return ET.tostring(_element(latex), encoding="unicode")
 
 
 def rows_mathml(rows: list[str] | tuple[str, ...]) -> str:

@@ -4,9 +4,10 @@ In: a sentence from the i18n files (trusted LaTeX math) or text from an exercise
 (untrusted: titles, statements, answers). Out: a string safe to place in the target format.
 
 The rule for untrusted text: ``$...$`` segments stay math, every other character is escaped
-for the format; inside math only a whitelist of commands is kept (Greek letters, accents,
-``\frac``...), any other command is shown as text (``\input`` prints as "\input"), so a file
-can never make LaTeX read or write files.
+for the format; inside math TeX's tokens are sanitised (:mod:`.tex_safety`: a whitelist of commands, no
+``^^``, braces that pair up), so a file can never make TeX read or write files, loop, or
+leave the math it is in; and nothing from a file becomes HTML, a heading or a link in
+Markdown or HTML.
 """
 
 from __future__ import annotations
@@ -14,23 +15,15 @@ from __future__ import annotations
 import html
 import re
 
-from robodyn.templates.notation import GREEK
+from robodyn.solvers.expressions.greek import GREEK_UNICODE
+from robodyn.templates.tex_safety import sanitize_math, tex_escape_text
 
 __all__ = ["split_math", "sanitize_math", "tex_text", "md_text", "html_text", "plain_text",
-           "latex_to_unicode"]
+           "one_line", "latex_to_unicode"]
 
 _MATH = re.compile(r"\$((?:[^$\\]|\\.)+?)\$", re.S)
-_ALLOWED = set(GREEK) | {
-    "dot", "ddot", "mathbf", "mathrm", "mathit", "boldsymbol", "hat", "vec", "bar", "tilde",
-    "frac", "sqrt", "times", "cdot", "cdots", "ldots", "dots", "pm", "mp", "leq", "geq", "neq",
-    "approx", "equiv", "infty", "partial", "nabla", "int", "iint", "iiint", "sum", "prod",
-    "sin", "cos", "tan", "exp", "log", "ln", "left", "right", "quad", "qquad", "text",
-    "to", "in", "forall", "exists", "circ", "prime", "perp",
-    "parallel", "mid", "ell", "limits", "operatorname", "big", "Big", "lbrace", "rbrace",
-}
-_TEX_TEXT = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "%": r"\%", "&": r"\&",
-             "#": r"\#", "_": r"\_", "^": r"\^{}", "~": r"\~{}", "$": r"\$"}
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+_LINE_BREAK = re.compile(r"[ \t]*[\r\n][\s]*")
 
 
 def split_math(text: str) -> list[tuple[bool, str]]:
@@ -46,33 +39,6 @@ def split_math(text: str) -> list[tuple[bool, str]]:
     return parts
 
 
-def sanitize_math(math: str) -> str:
-    r"""Keep whitelisted commands; show any other command, ``%``, ``#``, ``&`` as text.
-
-    >>> sanitize_math(r"\theta_2 + \input{/etc/passwd}")
-    '\\theta_2 + \\backslash\\mathrm{input}\\{/etc/passwd\\}'
-    """
-    out, balanced = [], math.count("{") == math.count("}")
-    for token in re.findall(r"\\[A-Za-z]+|\\.|.", math, re.S):
-        if token.startswith("\\") and token[1:2].isalpha():
-            out.append(token if token[1:] in _ALLOWED else r"\backslash\mathrm{%s}" % token[1:])
-        elif token.startswith("\\"):
-            out.append(token if token[1] in "{},;:!| %&#_" else r"\backslash ")
-        elif token in "%#&$":
-            out.append("\\" + token)
-        elif token in "{}" and not balanced:
-            out.append("\\" + token)
-        elif token == "\n":
-            out.append(" ")
-        else:
-            out.append(token)
-    safe = "".join(out)
-    # An \input-like word right after a neutralised backslash must not brace-group its
-    # argument either: its braces were escaped above only when unbalanced, so escape them
-    # here when they follow a neutralised command.
-    return re.sub(r"(\\backslash\\mathrm\{[A-Za-z]+\})\{([^{}]*)\}", r"\1\\{\2\\}", safe)
-
-
 def _escaped_outside_math(text: str, escape) -> str:
     """``escape`` applied to the text between ``$...$`` segments; the math is sanitised."""
     parts = []
@@ -85,10 +51,11 @@ def tex_text(text: str, *, trusted: bool = False) -> str:
     """Text for LaTeX: escaped outside math, math sanitised (untouched when trusted)."""
     if trusted:
         return text
-    return _escaped_outside_math(text, lambda segment: "".join(_TEX_TEXT.get(ch, ch) for ch in segment))
+    return _escaped_outside_math(text, tex_escape_text)
 
 
 _MD_SPECIAL = re.compile(r"([\\`*_\[\]#|<>!])")
+_MD_LINE_START = re.compile(r"(\n[ \t]*)([=+-])")
 
 
 def md_text(text: str, *, trusted: bool = False) -> str:
@@ -98,7 +65,8 @@ def md_text(text: str, *, trusted: bool = False) -> str:
 
     def escape(segment: str) -> str:
         escaped = html.escape(segment, quote=False).replace("&lt;", "<").replace("&gt;", ">")
-        return _MD_SPECIAL.sub(r"\\\1", escaped)
+        # a line of = or - under a line would make that line a heading: escape the mark
+        return _MD_LINE_START.sub(r"\1\\\2", _MD_SPECIAL.sub(r"\\\1", escaped))
     return _escaped_outside_math(text, escape)
 
 
@@ -113,6 +81,11 @@ def html_text(text: str, to_mathml, *, trusted: bool = False) -> str:
     return "".join(parts)
 
 
+def one_line(text: str) -> str:
+    """A heading's text on one line: line breaks (and the spaces around them) are one space."""
+    return _LINE_BREAK.sub(" ", text)
+
+
 def plain_text(text: str) -> str:
     """Text for the terminal: control characters removed, math written in unicode."""
     parts = []
@@ -122,11 +95,6 @@ def plain_text(text: str) -> str:
 
 
 # -- LaTeX -> unicode, for formulas and inline math on the terminal ----------------------
-_GREEK_UNICODE = dict(zip(
-    "alpha beta gamma delta epsilon varepsilon zeta eta theta vartheta iota kappa lambda mu "
-    "nu xi pi rho sigma tau upsilon phi varphi chi psi omega Gamma Delta Theta Lambda Xi Pi "
-    "Sigma Upsilon Phi Psi Omega".split(),
-    "αβγδϵεζηθϑικλμνξπρστυϕφχψωΓΔΘΛΞΠΣΥΦΨΩ"))
 _SYMBOLS = {"times": "×", "cdot": "·", "ldots": "…", "dots": "…", "cdots": "⋯", "int": "∫",
             "partial": "∂", "sum": "Σ", "infty": "∞", "quad": "  ", "qquad": "    ",
             "pm": "±", "leq": "≤", "geq": "≥", "neq": "≠", "approx": "≈", "to": "→",
@@ -200,8 +168,8 @@ class _Reader:
                 "]" if "matrix" in environment else "")
         if name == "\\":
             return "; "
-        if name in _GREEK_UNICODE:
-            return _GREEK_UNICODE[name]
+        if name in GREEK_UNICODE:
+            return GREEK_UNICODE[name]
         return _SYMBOLS.get(name, name)
 
     def convert(self) -> str:

@@ -27,6 +27,7 @@ from sympy.printing.pretty.pretty import PrettyPrinter as _SympyPrettyPrinter
 from sympy.printing.pretty.pretty_symbology import pretty_symbol
 from sympy.printing.pretty.stringpict import prettyForm
 
+from robodyn.solvers.expressions.greek import GREEK
 from robodyn.solvers.unevaluated import CrossProduct, Degrees
 
 __all__ = [
@@ -34,12 +35,6 @@ __all__ = [
     "joint_indices", "unicode_block", "GREEK",
 ]
 
-GREEK = (
-    "alpha", "beta", "gamma", "delta", "epsilon", "varepsilon", "zeta", "eta", "theta",
-    "vartheta", "iota", "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau",
-    "upsilon", "phi", "varphi", "chi", "psi", "omega",
-    "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Upsilon", "Phi", "Psi", "Omega",
-)
 # Longest first, so that "theta" wins over "eta".
 _GREEK_BY_LENGTH = sorted(GREEK, key=len, reverse=True)
 _DERIVATIVES = (("_ddot", 2), ("_dot", 1))

@@ -27,7 +27,7 @@ from robodyn.solvers.output_files import write_atomic
 from robodyn.templates import figures
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
-from robodyn.templates.inline import html_text, latex_to_unicode, md_text, plain_text, tex_text
+from robodyn.templates.inline import html_text, latex_to_unicode, md_text, one_line, plain_text, tex_text
 
 __all__ = ["FORMATS", "render_solution", "render_document", "write_atomic"]
 
@@ -162,7 +162,7 @@ def _exercise_context(solution, fmt: str, lang: str, *, with_solutions: bool,
     exercise = solution.exercise
     words = catalog(lang).document
     heading = _heading(exercise, lang, "exercise")
-    title = exercise.title.get(lang).strip()
+    title = one_line(exercise.title.get(lang).strip())
     if title:
         heading = f"{heading}. {title}"
     joints = exercise_joints(exercise)
@@ -227,6 +227,7 @@ def _document_text(solutions, fmt: str, lang: str, title: str | None, with_solut
     words = catalog(lang).document
     if title is None:
         title = words["default_title"] if with_solutions else words["problem_sheet_title"]
+    title = one_line(title)
     contexts = [_exercise_context(s, fmt, lang, with_solutions=with_solutions,
                                   figure=figure_for(s)) for s in solutions]
     exercise_template = _template(fmt, "exercise")
