@@ -17,8 +17,10 @@ from robodyn.solvers.errors import RobodynError
 from robodyn.solvers.exercise.loader import load_exercise
 from robodyn.solvers.serialize import solution_to_data
 from robodyn.solvers.solve import solve as solve_exercise
+from robodyn.solvers.time_limit import command_time_limit, stage
 
 from .common import USAGE_ERROR, Language, exit_on_error
+from .render_command import DEFAULT_TIMEOUT, checked_timeout
 
 app = typer.Typer(
     name="robodyn",
@@ -50,14 +52,21 @@ def solve(
     format: Annotated[SolveFormat, typer.Option("--format", "-f", help="text: results and steps on the terminal; json: the JSON contract; md/tex: the step-by-step solution.")] = SolveFormat.text,
     lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the prose.")] = Language.es,
     form: Annotated[Form, typer.Option("--form", help="Robots' dynamic model: readable (as a teacher writes it), cse (temporaries, then results) or auto (cse beyond 4 joints).")] = Form.auto,
+    timeout: Annotated[float, typer.Option("--timeout", help="Seconds the whole command may take (0: no limit); past it, one message names the stage and the exit code is 3.")] = DEFAULT_TIMEOUT,
 ) -> None:
     """Solve one exercise and print its results with every intermediate step."""
-    solution = solve_exercise(load_exercise(file), form=form.value)
-    if format is SolveFormat.json:
-        typer.echo(json.dumps(solution_to_data(solution), ensure_ascii=False, indent=2))
-        return
-    from robodyn.templates.rendering import render_solution
-    typer.echo(render_solution(solution, format.value, lang.value))
+    with command_time_limit(checked_timeout(timeout)):
+        with stage(f"loading {file}"):
+            exercise = load_exercise(file)
+        with stage(f"solving {exercise.id}"):
+            solution = solve_exercise(exercise, form=form.value)
+        if format is SolveFormat.json:
+            text = json.dumps(solution_to_data(solution), ensure_ascii=False, indent=2)
+        else:
+            from robodyn.templates.rendering import render_solution
+            with stage(f"rendering {format.value}"):
+                text = render_solution(solution, format.value, lang.value)
+    typer.echo(text)
 
 
 @app.command()

@@ -10,8 +10,12 @@ import typer
 
 from robodyn.cli.common import Language, exit_on_error
 from robodyn.solvers.errors import OutputError
+from robodyn.solvers.time_limit import command_time_limit, stage
 
-__all__ = ["register", "collect_exercise_files"]
+__all__ = ["register", "collect_exercise_files", "DEFAULT_TIMEOUT", "checked_timeout"]
+
+# Seconds a whole command may take by default (--timeout; 0 is no limit).
+DEFAULT_TIMEOUT = 600.0
 
 _HELP = """Solve exercise files (and every exercise *.yaml in the folders given) and write ONE
 document: title, table of contents, then per exercise "Ejercicio N", its statement and
@@ -20,7 +24,16 @@ document: title, table of contents, then per exercise "Ejercicio N", its stateme
 md, tex and html go to stdout unless -o is given; with -o the file is written (figures
 next to it; `--format tex -o DIR/set.tex` makes a folder where `latexmk -pdf set.tex`
 compiles). pdf needs a TeX installation and writes -o, by default `<first folder or
-file name>.pdf` in the current folder. Answer files (top-level `student`) are skipped."""
+file name>.pdf` in the current folder. Answer files (top-level `student`) are skipped.
+--timeout bounds the whole command: past it, one message names the stage that was running
+(loading, solving, rendering, compiling the PDF) and the exit code is 3."""
+
+
+def checked_timeout(seconds: float) -> float:
+    """``--timeout`` as given, refused when negative."""
+    if seconds < 0:
+        raise OutputError(f"--timeout must be 0 (no limit) or a number of seconds, not {seconds:g}")
+    return seconds
 
 
 def collect_exercise_files(paths: list[Path]) -> list[Path]:
@@ -37,10 +50,16 @@ def _solve_all(files: list[Path], form: str = "auto"):
     from robodyn.solvers.exercise.loader import load_exercise
     from robodyn.solvers.solve import solve
 
-    exercises = [load_exercise(f) for f in files]
+    exercises = []
+    for file in files:
+        with stage(f"loading {file}"):
+            exercises.append(load_exercise(file))
     exercises.sort(key=lambda e: (e.number is None, e.number or 0, str(e.id)))
+    def solved(exercise):
+        with stage(f"solving {exercise.id}"):
+            return solve(exercise, form=form)
     if not sys.stderr.isatty() or len(exercises) < 2:
-        return [solve(e, form=form) for e in exercises]
+        return [solved(e) for e in exercises]
     from rich.progress import Progress
 
     solutions = []
@@ -48,7 +67,7 @@ def _solve_all(files: list[Path], form: str = "auto"):
         task = progress.add_task("solving", total=len(exercises))
         for exercise in exercises:
             progress.update(task, description=f"solving {exercise.id}")
-            solutions.append(solve(exercise, form=form))
+            solutions.append(solved(exercise))
             progress.advance(task)
     return solutions
 
@@ -70,6 +89,8 @@ def register(app: typer.Typer) -> None:
         title: Annotated[Optional[str], typer.Option("--title", help="Document title.")] = None,
         form: Annotated[str, typer.Option("--form", help="Robots' dynamic model: readable, cse "
                                           "(temporaries, then results) or auto (cse beyond 4 joints).")] = "auto",
+        timeout: Annotated[float, typer.Option("--timeout", help="Seconds the whole command may "
+                                               "take (0: no limit); past it, exit code 3.")] = DEFAULT_TIMEOUT,
     ) -> None:
         from robodyn.templates.rendering import FORMATS, render_document
 
@@ -78,14 +99,16 @@ def register(app: typer.Typer) -> None:
         from robodyn.solvers.robots.solver import FORMS
         if form not in FORMS:
             raise OutputError(f"unknown form {form!r}: choose one of {', '.join(FORMS)}")
-        files = collect_exercise_files(paths)
-        if fmt == "pdf" and out is None:
-            out = Path.cwd() / f"{paths[0].resolve().stem or 'robodyn'}.pdf"
-        if out is not None and out.resolve() in {f.resolve() for f in files}:
-            raise OutputError(f"refusing to overwrite the input file {out}")
-        solutions = _solve_all(files, form)
-        result = render_document(solutions, fmt, lang.value, title=title,
-                                 with_solutions=not no_solutions, out=out, protect=files)
+        with command_time_limit(checked_timeout(timeout)):
+            files = collect_exercise_files(paths)
+            if fmt == "pdf" and out is None:
+                out = Path.cwd() / f"{paths[0].resolve().stem or 'robodyn'}.pdf"
+            if out is not None and out.resolve() in {f.resolve() for f in files}:
+                raise OutputError(f"refusing to overwrite the input file {out}")
+            solutions = _solve_all(files, form)
+            with stage(f"rendering {fmt}"):
+                result = render_document(solutions, fmt, lang.value, title=title,
+                                         with_solutions=not no_solutions, out=out, protect=files)
         if out is None:
             typer.echo(result, nl=False)
         else:

@@ -2,8 +2,16 @@
 
 In: the path of a ``.tex`` file whose figures sit next to it. Out: the path of the PDF.
 Errors are :class:`~robodyn.solvers.errors.OutputError`: no TeX engine (with the command to
-install one), or a LaTeX error shown as the failing lines of the generated source with
-their line numbers (not the whole log).
+install one), a TeX run past :data:`TEX_TIME_LIMIT`, or a LaTeX error shown as the failing
+lines of the generated source with their line numbers (not the whole log).
+
+TeX runs without shell escape, in non-stop mode that halts at the first error, with file
+access restricted to the working folder (``openin_any=p``, ``openout_any=p``), in its own
+process group: past its time limit, or when the command's ``--timeout`` interrupts it,
+the whole group is killed, so no ``pdflatex`` outlives latexmk. This is defence in depth:
+the source itself is safe to compile by hand (:mod:`robodyn.templates.tex_safety`).
+:func:`check_typesettable` names the exercise file and key of a character pdflatex cannot
+print (an emoji, CJK, Greek or Cyrillic text) before TeX runs.
 """
 
 from __future__ import annotations
@@ -11,18 +19,23 @@ from __future__ import annotations
 import os
 import re
 import shutil
+import signal
 import subprocess
+import time
 from pathlib import Path
 
-from robodyn.solvers.errors import OutputError
+from robodyn.solvers.errors import ExerciseError, OutputError
+from robodyn.templates.tex_safety import untypeset_character
 
-__all__ = ["compile_pdf", "tex_engine", "overfull_boxes", "INSTALL_HINT"]
+__all__ = ["compile_pdf", "tex_engine", "overfull_boxes", "check_typesettable", "INSTALL_HINT",
+           "TEX_TIME_LIMIT"]
 
 INSTALL_HINT = ("install a TeX distribution: `apt-get install texlive-latex-base "
                 "texlive-latex-recommended texlive-latex-extra texlive-lang-spanish latexmk "
                 "lmodern` (Debian/Ubuntu), TeX Live (https://tug.org/texlive) or MiKTeX "
                 "(https://miktex.org)")
-_TIMEOUT = 300
+# Seconds one TeX run may take (the 7-joint Panda's CSE document compiles in about 10 s).
+TEX_TIME_LIMIT = 120
 _ERROR_LINE = re.compile(r"^l\.(\d+)", re.M)
 
 
@@ -38,7 +51,7 @@ def tex_engine() -> list[str] | None:
 
 def _environment() -> dict[str, str]:
     # Paranoid file access: TeX may read and write only below the working folder.
-    return {**os.environ, "openin_any": "p", "openout_any": "p"}
+    return {**os.environ, "openin_any": "p", "openout_any": "p", "shell_escape": "f"}
 
 
 def _failure(source: Path, log: str) -> OutputError:
@@ -56,27 +69,96 @@ def _failure(source: Path, log: str) -> OutputError:
     return OutputError(f"LaTeX error in the generated {source.name}: {message}")
 
 
-def compile_pdf(source: Path) -> Path:
-    """Compile ``source`` in its folder; return the PDF's path."""
+def _run(command: list[str], source: Path, seconds: float) -> int:
+    """Run TeX in its own process group; kill the whole group past ``seconds`` or when
+    interrupted (a ``--timeout``, Ctrl-C). Returns the exit code."""
+    process = subprocess.Popen(command + [source.name], cwd=source.parent, env=_environment(),
+                               stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        return process.wait(timeout=seconds)
+    except subprocess.TimeoutExpired:
+        raise OutputError(f"the TeX run exceeded its limit of {seconds:g} s on "
+                          f"{source.name} and was stopped") from None
+    finally:
+        if process.returncode is None:
+            _kill_group(process)
+
+
+def _kill_group(process: subprocess.Popen) -> None:
+    """SIGKILL latexmk's process group and wait (briefly) until its members are gone."""
+    try:
+        os.killpg(process.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    process.wait()
+    deadline = time.monotonic() + 2.0
+    while time.monotonic() < deadline:
+        try:
+            os.killpg(process.pid, 0)        # a member (pdflatex) is still being killed
+        except (ProcessLookupError, PermissionError):
+            return
+        time.sleep(0.02)
+
+
+def compile_pdf(source: Path, *, time_limit: float = TEX_TIME_LIMIT) -> Path:
+    """Compile ``source`` in its folder; return the PDF's path. Each TeX run may take at
+    most ``time_limit`` seconds."""
     command = tex_engine()
     if command is None:
         raise OutputError(f"no TeX engine found (latexmk or pdflatex); {INSTALL_HINT}")
     runs = 1 if command[0] == "latexmk" else 2      # pdflatex twice for the contents
     for _ in range(runs):
-        try:
-            subprocess.run(command + [source.name], cwd=source.parent, env=_environment(),
-                           stdin=subprocess.DEVNULL, capture_output=True, timeout=_TIMEOUT,
-                           check=True)
-        except subprocess.TimeoutExpired:
-            raise OutputError(f"LaTeX did not finish in {_TIMEOUT} s on {source.name}") from None
-        except subprocess.CalledProcessError:
+        if _run(command, source, time_limit) != 0:
             log = source.with_suffix(".log")
             text = log.read_text(encoding="utf-8", errors="replace") if log.exists() else ""
-            raise _failure(source, text) from None
+            raise _failure(source, text)
     pdf = source.with_suffix(".pdf")
     if not pdf.exists():
         raise OutputError(f"LaTeX produced no PDF for {source.name}")
     return pdf
+
+
+def _texts(exercise, lang: str):
+    """``(key, text)`` of everything an exercise file puts into the document."""
+    def chosen(text, name):
+        used = lang if (text.es if lang == "es" else text.en) is not None else (
+            "en" if lang == "es" else "es")
+        return f"{name}.{used}", text.get(lang)
+    yield chosen(exercise.title, "title")
+    yield chosen(exercise.statement, "statement")
+    answer = getattr(exercise.problem, "answer", None)
+    if answer is not None:
+        yield chosen(answer, "answer")
+    for frame in getattr(exercise.problem, "frames", ()):
+        yield f"frames.{frame.name}", frame.name
+
+
+def _line_of(source, char: str) -> int | None:
+    try:
+        lines = Path(source).read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError, TypeError):
+        return None
+    return next((number for number, line in enumerate(lines, 1) if char in line), None)
+
+
+def check_typesettable(solutions, lang: str, title: str | None = None) -> None:
+    """Raise an :class:`ExerciseError` naming the file, line and key of the first character
+    pdflatex cannot print (emoji, CJK, Greek or Cyrillic text), before TeX runs."""
+    hint = "remove it, or render the document as html or md, which print any character"
+    if title is not None and (char := untypeset_character(title)) is not None:
+        raise ExerciseError("--title", f"character {char!r} (U+{ord(char):04X}) cannot be "
+                            "typeset by pdflatex", file="the command line", hint=hint)
+    for solution in solutions:
+        exercise = solution.exercise
+        for key, text in _texts(exercise, lang):
+            char = untypeset_character(text or "")
+            if char is not None:
+                source = exercise.source
+                raise ExerciseError(key, f"character {char!r} (U+{ord(char):04X}) cannot be "
+                                    "typeset by pdflatex",
+                                    file=Path(source).name if source else str(exercise.id),
+                                    line=_line_of(source, char), hint=hint)
 
 
 def overfull_boxes(log_text: str) -> list[float]:

@@ -24,6 +24,7 @@ from markupsafe import Markup
 from robodyn.solvers.errors import OutputError
 from robodyn.templates.notation import latex, unicode_block
 from robodyn.solvers.output_files import write_atomic
+from robodyn.solvers.time_limit import stage
 from robodyn.templates import figures
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
@@ -258,11 +259,13 @@ def render_document(solutions, fmt: str, lang: str = "es", *, title: str | None 
     if fmt == "pdf":
         if out is None:
             raise OutputError("the pdf format needs an output file (-o FILE.pdf)")
-        from robodyn.templates.pdf import compile_pdf
+        from robodyn.templates.pdf import check_typesettable, compile_pdf
+        check_typesettable(solutions, lang, title)
         with tempfile.TemporaryDirectory(prefix="robodyn-pdf-") as work:
             source = render_document(solutions, "tex", lang, title=title,
                                      with_solutions=with_solutions, out=Path(work) / "document.tex")
-            pdf = compile_pdf(Path(source))
+            with stage("compiling the PDF"):
+                pdf = compile_pdf(Path(source))
             return write_atomic(Path(out), pdf.read_bytes(), protect=protect)
     if out is None:
         figure_for = (lambda s: _html_figure(s, lang)) if fmt == "html" else (lambda s: None)

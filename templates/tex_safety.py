@@ -15,6 +15,7 @@ TeX reads it:
   math mode), ``~`` (an active character) is a space, braces that do not pair up are
   escaped, so the math cannot close the group it is placed in;
 - ``\text{...}`` holds text: its content is escaped as text, so it cannot hold commands;
+- control characters are dropped;
 - for the formats that are read as HTML, ``<`` never starts a tag and ``](`` never ends a
   link (a space in TeX math changes nothing).
 
@@ -55,6 +56,7 @@ _TEX_TEXT = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "%": r"\%", "&":
 # lone final backslash, a run of carets (two or more is the ^^ notation), one character.
 _TOKEN = re.compile(r"\\[A-Za-z]+|\\.|\\\Z|\^{2,}|.", re.S)
 _NEUTRALISED = r"\backslash\mathrm{%s}"
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")   # TeX ignores or refuses them
 
 
 def tex_escape_text(text: str) -> str:
@@ -88,7 +90,7 @@ def sanitize_math(math: str) -> str:
     >>> sanitize_math(r"\theta_2 + \input{/etc/passwd}")
     '\\theta_2 + \\backslash\\mathrm{input}\\{/etc/passwd\\}'
     """
-    tokens = _TOKEN.findall(math)
+    tokens = _TOKEN.findall(_CONTROL.sub("", math))
     pairs = _pairs(tokens)
     closers = set(pairs.values())
     escaped: set[int] = set()      # braces shown as text (unpaired, or a refused argument)

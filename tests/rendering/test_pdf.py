@@ -3,6 +3,7 @@
 import re
 import shutil
 import subprocess
+import uuid
 from pathlib import Path
 
 import pytest
@@ -76,3 +77,33 @@ def test_latex_error_shows_the_failing_source_lines(tmp_path):
     assert "line 4" in message and "Undefined control sequence" in message
     assert ">    4 | $\\undefinedmacro$" in message
     assert "This is pdfTeX" not in message      # not the whole log
+
+
+def _processes_mentioning(word: str) -> list[str]:
+    found = []
+    for entry in Path("/proc").iterdir():
+        try:
+            command = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+        except OSError:
+            continue
+        if word in command:
+            found.append(command)
+    return found
+
+
+@needs_tex
+def test_a_tex_run_past_its_limit_is_stopped_with_its_whole_process_group(tmp_path):
+    stem = f"loop-{uuid.uuid4().hex[:12]}"
+    source = tmp_path / f"{stem}.tex"
+    source.write_text("\\documentclass{article}\\begin{document}\\def\\x{\\x}\\x\\end{document}\n")
+    with pytest.raises(OutputError, match="the TeX run exceeded its limit of 3 s"):
+        compile_pdf(source, time_limit=3)
+    assert _processes_mentioning(stem) == []     # neither latexmk nor its pdflatex survives
+
+
+def test_tex_runs_without_shell_escape_and_with_paranoid_file_access(monkeypatch):
+    monkeypatch.setattr(pdf_module.shutil, "which", lambda name: f"/usr/bin/{name}")
+    assert {"-no-shell-escape", "-interaction=nonstopmode", "-halt-on-error"} \
+        <= set(pdf_module.tex_engine())
+    environment = pdf_module._environment()
+    assert environment["openin_any"] == "p" and environment["openout_any"] == "p"
