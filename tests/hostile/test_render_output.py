@@ -1,0 +1,106 @@
+"""Markdown and HTML from hostile exercise files, and the commands' --timeout.
+
+Text from a file (title, statement, frame name, math inside ``$...$``) never becomes raw
+HTML, a heading or a link in ``render --format md|html``; ``--timeout`` stops a slow
+command with one message that names the stage, exit code 3, no traceback.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from hostile.conftest import assert_clean_error
+
+ROBOTS = Path(__file__).resolve().parents[2] / "exercises" / "robots"
+TAG = "<script>alert(1)</script>"
+IMAGE = "<img src=x onerror=alert(1)>"
+
+
+def _exercise(folder: Path, *, title: str, statement: str, frame: str) -> Path:
+    def quoted(text: str) -> str:
+        return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+    path = folder / "hostile.yaml"
+    path.write_text(f"""id: hostile
+number: 1
+kind: body
+title: {{es: {quoted(title)}, en: {quoted(title)}}}
+statement: {{es: {quoted(statement)}, en: {quoted(statement)}}}
+body:
+  shape: cone
+  dimensions: {{radius: R, height: h}}
+  mass: m
+frames:
+  {quoted(frame)}: {{origin: [0, 0, 0]}}
+want: [mass, inertia]
+""", encoding="utf-8")
+    return path
+
+
+@pytest.fixture
+def hostile(tmp_path):
+    return _exercise(
+        tmp_path,
+        title=f"Cono {TAG} $x{TAG}$ [link](http://evil.example)",
+        statement=f"Sea {IMAGE} y $a {IMAGE} [b](javascript:alert(1))$.\n===\n# heading\n"
+                  f"<a href='x'>a</a>",
+        frame="F<script>")
+
+
+def _tags(markdown: str) -> list[str]:
+    """What a Markdown renderer would pass through as raw HTML: '<' then a tag name."""
+    return re.findall(r"(?<!\\)<[A-Za-z/!?][^>\n]*>?", markdown)
+
+
+def test_markdown_gets_no_html_heading_or_link_from_a_file(hostile, robodyn):
+    result = robodyn("render", str(hostile), "--format", "md")
+    assert result.returncode == 0, result.stderr
+    md = result.stdout
+    assert _tags(md) == []
+    assert not re.search(r"(?<!\\)\]\(", md.replace("](hostile", ""))   # no link syntax
+    headings = [line for line in md.splitlines() if line.startswith("#")]
+    assert all(line.startswith(("# ", "## ", "### ", "#### ")) for line in headings)
+    assert not any("heading" in line for line in headings)
+    assert "\n===" not in md
+    assert "< script>alert(1)< /script>" in md     # the math still shows the text
+
+
+def test_markdown_frame_names_stay_text(hostile, robodyn):
+    md = robodyn("render", str(hostile), "--format", "md").stdout
+    assert r"\{F< script>\}" in md and _tags(md) == []
+
+
+def test_html_gets_no_element_from_a_file(hostile, robodyn):
+    result = robodyn("render", str(hostile), "--format", "html")
+    assert result.returncode == 0, result.stderr
+    html = result.stdout
+    assert "<script" not in html and "<img src=x" not in html and "<a href='x'" not in html
+    assert "&lt;script&gt;alert(1)&lt;/script&gt;" in html
+    assert html.count("<h2") == 2         # the contents and the exercise, nothing added
+    assert html.count("<h1") == 1
+
+
+def test_html_shows_math_it_cannot_read_as_text(tmp_path, robodyn):
+    path = _exercise(tmp_path, title="Cono", statement=r"Sea $\frac$ y $^$ y $\left($.",
+                     frame="1")
+    result = robodyn("render", str(path), "--format", "html")
+    assert result.returncode == 0, result.stderr
+    assert "<mtext>\\frac</mtext>" in result.stdout
+
+
+def test_render_timeout_names_the_stage(robodyn):
+    result = robodyn("render", str(ROBOTS / "panda.yaml"), "--form", "readable",
+                     "--format", "md", "--timeout", "1")
+    assert_clean_error(result, code=3, says="time limit of 1 s reached while solving robot-panda")
+
+
+def test_solve_timeout_names_the_stage(robodyn):
+    result = robodyn("solve", str(ROBOTS / "panda.yaml"), "--form", "readable", "--timeout", "1")
+    assert_clean_error(result, code=3, says="time limit of 1 s reached while solving robot-panda")
+
+
+def test_a_negative_timeout_is_a_usage_error(robodyn):
+    result = robodyn("render", str(ROBOTS / "panda.yaml"), "--timeout", "-1")
+    assert_clean_error(result, code=2, says="--timeout must be 0 (no limit)")
