@@ -24,9 +24,9 @@ GREEK_UNICODE = MappingProxyType(dict(zip(
 
 GREEK: tuple[str, ...] = tuple(GREEK_UNICODE)
 
-# The parser reads a variant as its letter (``\varphi`` is the symbol ``phi``). ``\Pi`` and
-# ``\Upsilon`` are not read: as symbol names they would be indistinguishable from the
-# product P*i and a plain name, and no exercise uses them.
+# The parser reads a variant as its letter (``\varphi`` is the symbol ``phi``), and
+# ``\varrho`` too, which the printer never writes. ``\Pi`` and ``\Upsilon`` are printed
+# but not read: the parser has never accepted them.
 _VARIANTS = {"varepsilon": "epsilon", "vartheta": "theta", "varphi": "phi", "varrho": "rho"}
 _NOT_READ = frozenset({"Pi", "Upsilon"})
 PARSER_NAMES = MappingProxyType({

@@ -9,7 +9,8 @@ from pathlib import Path
 import pytest
 
 from support.render_fixtures import concept_solution
-from robodyn.solvers.errors import OutputError
+from robodyn.solvers.errors import OutputError, TimeLimitError
+from robodyn.solvers.time_limit import command_time_limit, stage
 from robodyn.templates import pdf as pdf_module
 from robodyn.templates.pdf import compile_pdf, overfull_boxes
 from robodyn.templates.rendering import render_document
@@ -107,3 +108,15 @@ def test_tex_runs_without_shell_escape_and_with_paranoid_file_access(monkeypatch
         <= set(pdf_module.tex_engine())
     environment = pdf_module._environment()
     assert environment["openin_any"] == "p" and environment["openout_any"] == "p"
+
+
+@needs_tex
+def test_a_command_timeout_during_tex_kills_the_tex_process_group(tmp_path):
+    stem = f"loop-{uuid.uuid4().hex[:12]}"
+    source = tmp_path / f"{stem}.tex"
+    source.write_text("\\documentclass{article}\\begin{document}\\def\\x{\\x}\\x\\end{document}\n")
+    with pytest.raises(TimeLimitError, match="reached while compiling the PDF"):
+        with command_time_limit(2):
+            with stage("compiling the PDF"):
+                compile_pdf(source)
+    assert _processes_mentioning(stem) == []
