@@ -24,10 +24,11 @@ from markupsafe import Markup
 from robodyn.solvers.errors import OutputError
 from robodyn.templates.notation import latex, unicode_block
 from robodyn.solvers.output_files import write_atomic
+from robodyn.solvers.time_limit import stage
 from robodyn.templates import figures
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
-from robodyn.templates.inline import html_text, latex_to_unicode, md_text, plain_text, tex_text
+from robodyn.templates.inline import html_text, latex_to_unicode, md_text, one_line, plain_text, tex_text
 
 __all__ = ["FORMATS", "render_solution", "render_document", "write_atomic"]
 
@@ -162,7 +163,7 @@ def _exercise_context(solution, fmt: str, lang: str, *, with_solutions: bool,
     exercise = solution.exercise
     words = catalog(lang).document
     heading = _heading(exercise, lang, "exercise")
-    title = exercise.title.get(lang).strip()
+    title = one_line(exercise.title.get(lang).strip())
     if title:
         heading = f"{heading}. {title}"
     joints = exercise_joints(exercise)
@@ -227,6 +228,7 @@ def _document_text(solutions, fmt: str, lang: str, title: str | None, with_solut
     words = catalog(lang).document
     if title is None:
         title = words["default_title"] if with_solutions else words["problem_sheet_title"]
+    title = one_line(title)
     contexts = [_exercise_context(s, fmt, lang, with_solutions=with_solutions,
                                   figure=figure_for(s)) for s in solutions]
     exercise_template = _template(fmt, "exercise")
@@ -257,11 +259,13 @@ def render_document(solutions, fmt: str, lang: str = "es", *, title: str | None 
     if fmt == "pdf":
         if out is None:
             raise OutputError("the pdf format needs an output file (-o FILE.pdf)")
-        from robodyn.templates.pdf import compile_pdf
+        from robodyn.templates.pdf import check_typesettable, compile_pdf
+        check_typesettable(solutions, lang, title)
         with tempfile.TemporaryDirectory(prefix="robodyn-pdf-") as work:
             source = render_document(solutions, "tex", lang, title=title,
                                      with_solutions=with_solutions, out=Path(work) / "document.tex")
-            pdf = compile_pdf(Path(source))
+            with stage("compiling the PDF"):
+                pdf = compile_pdf(Path(source))
             return write_atomic(Path(out), pdf.read_bytes(), protect=protect)
     if out is None:
         figure_for = (lambda s: _html_figure(s, lang)) if fmt == "html" else (lambda s: None)

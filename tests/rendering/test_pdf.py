@@ -3,12 +3,14 @@
 import re
 import shutil
 import subprocess
+import uuid
 from pathlib import Path
 
 import pytest
 
 from support.render_fixtures import concept_solution
-from robodyn.solvers.errors import OutputError
+from robodyn.solvers.errors import OutputError, TimeLimitError
+from robodyn.solvers.time_limit import command_time_limit, stage
 from robodyn.templates import pdf as pdf_module
 from robodyn.templates.pdf import compile_pdf, overfull_boxes
 from robodyn.templates.rendering import render_document
@@ -76,3 +78,45 @@ def test_latex_error_shows_the_failing_source_lines(tmp_path):
     assert "line 4" in message and "Undefined control sequence" in message
     assert ">    4 | $\\undefinedmacro$" in message
     assert "This is pdfTeX" not in message      # not the whole log
+
+
+def _processes_mentioning(word: str) -> list[str]:
+    found = []
+    for entry in Path("/proc").iterdir():
+        try:
+            command = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+        except OSError:
+            continue
+        if word in command:
+            found.append(command)
+    return found
+
+
+@needs_tex
+def test_a_tex_run_past_its_limit_is_stopped_with_its_whole_process_group(tmp_path):
+    stem = f"loop-{uuid.uuid4().hex[:12]}"
+    source = tmp_path / f"{stem}.tex"
+    source.write_text("\\documentclass{article}\\begin{document}\\def\\x{\\x}\\x\\end{document}\n")
+    with pytest.raises(OutputError, match="the TeX run exceeded its limit of 3 s"):
+        compile_pdf(source, time_limit=3)
+    assert _processes_mentioning(stem) == []     # neither latexmk nor its pdflatex survives
+
+
+def test_tex_runs_without_shell_escape_and_with_paranoid_file_access(monkeypatch):
+    monkeypatch.setattr(pdf_module.shutil, "which", lambda name: f"/usr/bin/{name}")
+    assert {"-no-shell-escape", "-interaction=nonstopmode", "-halt-on-error"} \
+        <= set(pdf_module.tex_engine())
+    environment = pdf_module._environment()
+    assert environment["openin_any"] == "p" and environment["openout_any"] == "p"
+
+
+@needs_tex
+def test_a_command_timeout_during_tex_kills_the_tex_process_group(tmp_path):
+    stem = f"loop-{uuid.uuid4().hex[:12]}"
+    source = tmp_path / f"{stem}.tex"
+    source.write_text("\\documentclass{article}\\begin{document}\\def\\x{\\x}\\x\\end{document}\n")
+    with pytest.raises(TimeLimitError, match="reached while compiling the PDF"):
+        with command_time_limit(2):
+            with stage("compiling the PDF"):
+                compile_pdf(source)
+    assert _processes_mentioning(stem) == []
