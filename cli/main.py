@@ -57,12 +57,9 @@ def solve(
 ) -> None:
     """Solve one exercise and print its results with every intermediate step."""
     with command_time_limit(checked_timeout(timeout)):
-        with stage(f"loading {file}"):
-            exercise = load_exercise(file)
-        with stage(f"solving {exercise.id}"):
-            solution = solve_exercise(exercise, form=form.value)
+        solution = solve_exercise(load_exercise(file), form=form.value)   # each names its stage
         if format is SolveFormat.json:
-            text = json.dumps(solution_to_data(solution), ensure_ascii=False, indent=2)
+            text = json.dumps(solution_to_data(solution), ensure_ascii=False, indent=2, allow_nan=False)
         else:
             from robodyn.templates.rendering import render_solution
             with stage(f"rendering {format.value}"):

@@ -10,9 +10,10 @@ import typer
 
 from robodyn.cli.common import Language, exit_on_error
 from robodyn.solvers.errors import OutputError
+from robodyn.solvers.output_files import check_output_path
 from robodyn.solvers.time_limit import command_time_limit, stage
 
-__all__ = ["register", "collect_exercise_files", "DEFAULT_TIMEOUT", "checked_timeout"]
+__all__ = ["register", "collect_exercise_files", "protected_inputs", "DEFAULT_TIMEOUT", "checked_timeout"]
 
 # Seconds a whole command may take by default (--timeout; 0 is no limit).
 DEFAULT_TIMEOUT = 600.0
@@ -46,20 +47,25 @@ def collect_exercise_files(paths: list[Path]) -> list[Path]:
     return files
 
 
+def protected_inputs(paths: list[Path], files: list[Path]) -> list[Path]:
+    """Files an output must never replace: the exercise files, everything named on the
+    command line, and every YAML or CSV file in the folders given (answer files included)."""
+    from robodyn.solvers.exercise.files import find_files
+
+    folders = [path for path in paths if path.is_dir()]
+    neighbours = find_files(folders, suffixes=(".yaml", ".yml", ".csv")) if folders else []
+    return [*files, *(path for path in paths if not path.is_dir()), *neighbours]
+
+
 def _solve_all(files: list[Path], form: str = "auto"):
     from robodyn.solvers.exercise.loader import load_exercise
     from robodyn.solvers.solve import solve
 
-    exercises = []
-    for file in files:
-        with stage(f"loading {file}"):
-            exercises.append(load_exercise(file))
-    exercises.sort(key=lambda e: (e.number is None, e.number or 0, str(e.id)))
-    def solved(exercise):
-        with stage(f"solving {exercise.id}"):
-            return solve(exercise, form=form)
+    # load_exercise and solve name their own stages ("loading <file>", "solving <id>")
+    exercises = sorted((load_exercise(file) for file in files),
+                       key=lambda e: (e.number is None, e.number or 0, str(e.id)))
     if not sys.stderr.isatty() or len(exercises) < 2:
-        return [solved(e) for e in exercises]
+        return [solve(e, form=form) for e in exercises]
     from rich.progress import Progress
 
     solutions = []
@@ -67,7 +73,7 @@ def _solve_all(files: list[Path], form: str = "auto"):
         task = progress.add_task("solving", total=len(exercises))
         for exercise in exercises:
             progress.update(task, description=f"solving {exercise.id}")
-            solutions.append(solved(exercise))
+            solutions.append(solve(exercise, form=form))
             progress.advance(task)
     return solutions
 
@@ -103,12 +109,13 @@ def register(app: typer.Typer) -> None:
             files = collect_exercise_files(paths)
             if fmt == "pdf" and out is None:
                 out = Path.cwd() / f"{paths[0].resolve().stem or 'robodyn'}.pdf"
-            if out is not None and out.resolve() in {f.resolve() for f in files}:
-                raise OutputError(f"refusing to overwrite the input file {out}")
+            inputs = protected_inputs(paths, files)
+            if out is not None:
+                check_output_path(out, protect=inputs)
             solutions = _solve_all(files, form)
             with stage(f"rendering {fmt}"):
                 result = render_document(solutions, fmt, lang.value, title=title,
-                                         with_solutions=not no_solutions, out=out, protect=files)
+                                         with_solutions=not no_solutions, out=out, protect=inputs)
         if out is None:
             typer.echo(result, nl=False)
         else:

@@ -22,7 +22,8 @@ from typing import Iterator
 
 from robodyn.solvers.errors import TimeLimitError
 
-__all__ = ["time_limit", "TimeLimitExceeded", "command_time_limit", "stage", "current_stage"]
+__all__ = ["time_limit", "TimeLimitExceeded", "command_time_limit", "stage", "current_stage",
+           "is_running", "forget_inherited_limits"]
 
 
 class TimeLimitExceeded(BaseException):
@@ -93,6 +94,21 @@ def time_limit(seconds: float) -> Iterator[_Limit]:
         _arm()
         if previous is not None:
             signal.signal(signal.SIGALRM, previous)
+
+
+def is_running(error: TimeLimitExceeded) -> bool:
+    """True when ``error`` belongs to a limit still running (an outer one, e.g. the command's),
+    so a handler of an inner block must let it through."""
+    return any(error.owner is limit for limit in _active)
+
+
+def forget_inherited_limits() -> None:
+    """In a forked worker: drop the limits and stages copied from the parent. The parent
+    enforces its own limit; a copy here would fire in the worker as a foreign exception.
+    (Interval timers are not inherited across fork, so only the bookkeeping is.)"""
+    _active.clear()
+    _stages.clear()
+    _interrupted.clear()
 
 
 # --------------------------------------------------------------------------- a command's limit

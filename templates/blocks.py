@@ -22,7 +22,7 @@ from robodyn.templates.inline import sanitize_math
 from robodyn.templates.layout import TEXT_WIDTH, EntryNamer, break_form, latex_width
 
 __all__ = ["Catalog", "catalog", "Block", "Chain", "exercise_joints", "solution_blocks",
-           "fill", "missing_prose"]
+           "fill"]
 
 TEMPLATES = messages.TEMPLATES
 
@@ -233,16 +233,3 @@ def solution_blocks(solution, lang: str) -> list[Block]:
             builder.blocks.append(Block("sentence", fill(sentence, dict(note.data),
                                                          joints=builder.joints)))
     return builder.blocks
-
-
-def missing_prose(solution, lang: str) -> list[str]:
-    """Step keys of ``solution`` that have neither a sentence nor a formula in ``lang``."""
-    prose = catalog(lang)
-    missing = []
-    for step in solution.steps:
-        if step.is_section:
-            if step.key[len("section."):] not in prose.sections:
-                missing.append(step.key)
-        elif step.key not in prose.steps and step.key not in prose.formulas:
-            missing.append(step.key)
-    return missing

@@ -48,7 +48,8 @@ def _triad(ax, origin, axes, length, label):
     for column, colour in enumerate(_AXIS_COLOURS):
         tip = axes[:, column] * length
         ax.quiver(*origin, *tip, color=colour, linewidth=1.4, arrow_length_ratio=0.2)
-    ax.text(*(origin + 0.12 * length), "{%s}" % label, fontsize=9)
+    # parse_math=False: a frame name is text from the exercise file, never mathtext
+    ax.text(*(origin + 0.12 * length), "{%s}" % label, fontsize=9, parse_math=False)
 
 
 def _new_axes():

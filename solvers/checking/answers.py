@@ -25,9 +25,7 @@ from __future__ import annotations
 import csv
 import io
 import math
-import os
 import re
-import stat
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable
@@ -36,7 +34,7 @@ import yaml
 
 from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise.files import find_files
-from robodyn.solvers.exercise.yaml_source import read_yaml_text
+from robodyn.solvers.exercise.yaml_source import read_bytes, read_yaml_text
 from robodyn.solvers.time_limit import time_limit
 
 __all__ = ["AnswerItem", "StudentAnswers", "FileError", "read_answers", "failure_reason",
@@ -137,34 +135,11 @@ def read_answers(path: str | Path) -> tuple[list[StudentAnswers], list[FileError
                                       "(aliases that expand too far?)")]
 
 
-def _size_text(size: int) -> str:
-    return f"{size // 2 ** 20} MiB" if size % 2 ** 20 == 0 else f"{size} bytes"
-
-
-def _read_bytes(path: Path) -> bytes:
-    """The file's bytes; OSError for anything that is not a regular file within the limit."""
-    info = os.stat(path)
-    if not stat.S_ISREG(info.st_mode):
-        raise IsADirectoryError(0, "a folder") if stat.S_ISDIR(info.st_mode) \
-            else OSError(0, "not a regular file (a FIFO, socket or device)")
-    if info.st_size > MAX_ANSWER_BYTES:
-        raise OSError(0, f"larger than {_size_text(MAX_ANSWER_BYTES)}")
-    # O_NONBLOCK: a FIFO swapped in after the check cannot make open() wait for a writer
-    handle = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
-    with os.fdopen(handle, "rb") as stream:
-        if not stat.S_ISREG(os.fstat(stream.fileno()).st_mode):
-            raise OSError(0, "not a regular file (a FIFO, socket or device)")
-        raw = stream.read(MAX_ANSWER_BYTES + 1)
-    if len(raw) > MAX_ANSWER_BYTES:
-        raise OSError(0, f"larger than {_size_text(MAX_ANSWER_BYTES)}")
-    return raw
-
-
 def _read_answers(path: Path, name: str) -> tuple[list[StudentAnswers], list[FileError]]:
     try:
-        raw = _read_bytes(path)
-    except OSError as error:
-        return [], [FileError(name, None, f"cannot be read ({error.strerror})")]
+        raw = read_bytes(path, MAX_ANSWER_BYTES)
+    except ExerciseError as error:
+        return [], [FileError(name, None, _message(error))]
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as error:
@@ -195,7 +170,7 @@ def _message(error: ExerciseError) -> str:
 # --------------------------------------------------------------------------- YAML
 
 def _read_yaml(text: str, name: str) -> StudentAnswers:
-    data, lines = read_yaml_text(text, name)
+    data, lines = read_yaml_text(text, name, finite_numbers=False)
     if not is_answer_data(data):
         raise ExerciseError(None, "an answer file is a mapping with 'student' and 'answers'",
                             file=name, line=1, hint="start with 'student: {id: ..., name: ...}'")

@@ -47,9 +47,8 @@ def _init_worker(keys: Mapping[str, AnswerKey], settings: Settings) -> None:
 def _init_process(keys: Mapping[str, AnswerKey], settings: Settings) -> None:
     """A forked worker: forget the limits it inherited (the command's limit is the parent's
     to enforce; a copy here would fire in the worker and come back as a foreign exception)."""
-    from robodyn.solvers import time_limit as limits
-    limits._active.clear()
-    limits._stages.clear()
+    from robodyn.solvers.time_limit import forget_inherited_limits
+    forget_inherited_limits()
     _init_worker(keys, settings)
 
 

@@ -24,15 +24,9 @@ from robodyn.solvers.checking.results import ItemResult, Settings, StudentResult
 from robodyn.solvers.checking.targets import Target, known_items, resolve
 from robodyn.solvers.errors import ExpressionError
 from robodyn.solvers.expressions.parser import parse_expression
-from robodyn.solvers.time_limit import TimeLimitExceeded, time_limit
+from robodyn.solvers.time_limit import TimeLimitExceeded, is_running, time_limit
 
-__all__ = ["check_item", "check_student", "outer_limit"]
-
-
-def outer_limit(error: TimeLimitExceeded) -> bool:
-    """True when ``error`` belongs to a limit still running outside (the command's)."""
-    from robodyn.solvers import time_limit as limits
-    return any(error.owner is active for active in limits._active)
+__all__ = ["check_item", "check_student"]
 
 
 def check_item(key: AnswerKey | None, answer: AnswerItem, settings: Settings = Settings()) -> ItemResult:
@@ -77,7 +71,7 @@ def _graded(key: AnswerKey, target: Target, answer: AnswerItem, settings: Settin
             except ExpressionError as error:
                 return result("invalid", 0, [fb.parse_diagnosis(error)], points=points)
     except TimeLimitExceeded as error:  # a timer that fired while a nested limit was being closed
-        if outer_limit(error):
+        if is_running(error):
             raise
         limit.expired = True
     if limit.expired:

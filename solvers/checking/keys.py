@@ -4,7 +4,7 @@ In: exercise files or folders (``--key``), each loaded and solved once. Out: an
 :class:`AnswerKey` per exercise id: its symbols, results, numeric results, points per item,
 joint variables and the known wrong tensors of each inertia path (``variants``: the tensor
 at the centre of mass, another frame's, R^T I R, no or negative Steiner term). Each solve
-runs as the stage ``solving the key <id>`` of the command's time limit.
+runs as the stage ``solving <id>`` (named by ``solve``) of the command's time limit.
 """
 
 from __future__ import annotations
@@ -18,7 +18,6 @@ import sympy as sp
 from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise.model import BodyProblem, Exercise, RobotProblem
 from robodyn.solvers.steps import Solution
-from robodyn.solvers.time_limit import stage
 
 __all__ = ["AnswerKey", "build_key", "key_files", "load_keys"]
 
@@ -132,7 +131,6 @@ def load_keys(paths: Iterable[str | Path]) -> dict[str, AnswerKey]:
             raise ExerciseError("id", f"the exercise id {exercise.id!r} is also used by "
                                       f"{sources[exercise.id]}", file=str(path),
                                 hint="each key needs its own id")
-        with stage(f"solving the key {exercise.id}"):
-            keys[exercise.id] = build_key(exercise, solve(exercise))
+        keys[exercise.id] = build_key(exercise, solve(exercise))   # solve() names its stage
         sources[exercise.id] = path
     return keys

@@ -27,6 +27,7 @@ from robodyn.solvers.exercise.files import find_files
 from robodyn.solvers.exercise.load_body import body_problem
 from robodyn.solvers.exercise.load_robot import robot_problem
 from robodyn.solvers.exercise.yaml_source import read_yaml
+from robodyn.solvers.time_limit import stage
 
 __all__ = ["load_exercise", "is_exercise_file", "exercise_files", "SymbolRoles"]
 
@@ -39,14 +40,16 @@ _KIND_KEYS = {
 
 
 def load_exercise(path: str | Path) -> m.Exercise:
-    """Load and validate one exercise file."""
-    data, lines = read_yaml(path)
-    name = str(path)
-    # First pass: learn which names play a positive role; second: build with final symbols.
-    roles = SymbolRoles()
-    _build(FieldReader(data, lines, name, roles.provisional), roles, Path(path))
-    symbols = roles.final_symbols()
-    return _build(FieldReader(data, lines, name, lambda n: symbols[n]), roles, Path(path), symbols)
+    """Load and validate one exercise file (named as the stage ``loading <path>`` for a
+    time-limit message)."""
+    with stage(f"loading {path}"):
+        data, lines = read_yaml(path)
+        name = str(path)
+        # First pass: learn which names play a positive role; second: build with final symbols.
+        roles = SymbolRoles()
+        _build(FieldReader(data, lines, name, roles.provisional), roles, Path(path))
+        symbols = roles.final_symbols()
+        return _build(FieldReader(data, lines, name, lambda n: symbols[n]), roles, Path(path), symbols)
 
 
 def exercise_files(paths, *, recursive: bool = False, hint: str | None = None) -> list[Path]:

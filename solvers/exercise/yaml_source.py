@@ -124,8 +124,10 @@ def read_yaml(path: str | Path) -> tuple[Any, Lines]:
     return read_yaml_text(text, name)
 
 
-def read_yaml_text(text: str, name: str = "<input>") -> tuple[Any, Lines]:
-    """Like :func:`read_yaml` for text already in memory."""
+def read_yaml_text(text: str, name: str = "<input>", *, finite_numbers: bool = True) -> tuple[Any, Lines]:
+    """Like :func:`read_yaml` for text already in memory. ``finite_numbers=False`` lets
+    ``.nan``/``.inf`` through as floats, for a reader that judges each value on its own
+    (an answer file: one such answer is that item's problem, not the whole file's)."""
     if len(text) > MAX_FILE_BYTES:
         raise _too_large(name, MAX_FILE_BYTES)
     if text.startswith("\ufeff"):
@@ -137,6 +139,7 @@ def read_yaml_text(text: str, name: str = "<input>") -> tuple[Any, Lines]:
         raise ExerciseError(None, f"{_describe(bad.group())} at column {column}",
                             file=name, line=line, hint="remove it; only tab and line breaks are allowed")
     loader = _BoundedLoader(text, name)
+    loader.finite_numbers = finite_numbers
     try:
         node = loader.get_single_node()
         if node is None:
@@ -169,6 +172,7 @@ class _BoundedLoader(yaml.SafeLoader):
         self.aliases = 0
         self.path: list = []
         self.anchor_names: dict[int, str] = {}   # id(node) -> its anchor, for messages
+        self.finite_numbers = True
 
     def compose_node(self, parent, index):  # noqa: D401 - PyYAML's hook
         event = self.peek_event()
@@ -303,7 +307,7 @@ def _scalar(loader: yaml.SafeLoader, node: yaml.Node, path: tuple, name: str) ->
         detail = f" ({error})" if str(error) else ""
         raise ExerciseError(_dotted(path) or None, f"cannot read the value {node.value!r}{detail}",
                             file=name, line=line, hint="quote it to make it a text") from None
-    if isinstance(value, float) and not math.isfinite(value):
+    if isinstance(value, float) and not math.isfinite(value) and loader.finite_numbers:
         raise ExerciseError(_dotted(path) or None, f"the number {node.value} is not finite",
                             file=name, line=line, hint="write a finite number")
     if isinstance(value, str):

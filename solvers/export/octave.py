@@ -32,7 +32,7 @@ def octave_files(model: CSEModel, prefix: str = "robodyn_",
     for quantity, inputs in QUANTITIES:
         args = list(inputs) + (["params"] if names.parameters else [])
         lines = [f"function {quantity} = {prefix}{quantity}({', '.join(args)})"]
-        lines += [f"  % {line}" for line in header_lines(model, names, source)]
+        lines += [f"  % {line}" for line in header_lines(model, names, source, first_index=1)]
         lines.append(f"  % {DOCS[quantity]} Vectors have {n} entries; the result is "
                      + ("a column." if quantity in ("tau", "G") else f"{n} x {n}."))
         assignments, outputs = names.block(getattr(model, quantity))

@@ -110,7 +110,7 @@ def test_a_file_over_the_size_limit_is_refused(tmp_path, monkeypatch):
     monkeypatch.setattr(answers, "MAX_ANSWER_BYTES", 64)
     path = tmp_path / "big.yaml"
     path.write_text("student: {id: A1}\nanswers: {e1: {tau.1: m}}\n" + "#" * 64, encoding="utf-8")
-    assert read_answers(path)[1][0].message == "cannot be read (larger than 64 bytes)"
+    assert read_answers(path)[1][0].message.startswith("is larger than 64 bytes, the limit")
 
 
 def test_infinite_yaml_numbers_are_no_answers(tmp_path):
@@ -143,4 +143,6 @@ def test_reading_one_file_is_bounded_in_time(tmp_path, monkeypatch):
     path.write_text("student: {id: L1}\na: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n" + laughs
                     + "answers: {e1: {tau.1: *i}}\n", encoding="utf-8")
     students, errors = read_answers(path)
-    assert students == [] and "takes more than 0.05 s" in errors[0].message
+    # the reader's alias budget refuses it before the time limit has to: either way, quickly
+    assert students == [] and errors[0].file == str(path)
+    assert "aliases expand" in errors[0].message or "takes more than 0.05 s" in errors[0].message

@@ -47,12 +47,12 @@ def test_two_keys_with_one_id_are_an_error(tmp_path):
 def test_solving_a_key_is_a_named_stage_of_the_command_time_limit(monkeypatch):
     from robodyn.solvers import solve as solving
     seen = []
-    real = solving.solve
+    real = solving._dispatch
 
-    def spy(exercise):
+    def spy(exercise, form):
         seen.append(current_stage())
-        return real(exercise)
+        return real(exercise, form)
 
-    monkeypatch.setattr(solving, "solve", spy)
+    monkeypatch.setattr(solving, "_dispatch", spy)
     keys = load_keys([EXERCISES / "u05-e09.yaml"])
-    assert seen == ["solving the key u05-e09"] and set(keys) == {"u05-e09"}
+    assert seen == ["solving u05-e09"] and set(keys) == {"u05-e09"}

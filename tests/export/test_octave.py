@@ -23,6 +23,14 @@ def test_octave_files_have_one_function_per_quantity(exercise_model):
     assert all(text.rstrip().endswith("end") for text in files.values())
 
 
+def test_octave_headers_number_parameters_as_octave_indexes_them(exercise_model):
+    # params(1) is the first parameter in Octave: the header must say "1: ...", not "0: ..."
+    files = octave_files(exercise_model("unidad05/u05-e10.yaml"), prefix="prr_")
+    header = next(line for line in files["prr_tau.m"].splitlines() if "Free parameters" in line)
+    assert "(params[] order): 1: Ix3, 2: Iy3" in header
+    assert "params(1)" in files["prr_tau.m"] and "params(0)" not in files["prr_tau.m"]
+
+
 @pytest.mark.skipif(shutil.which("octave") is None, reason="octave is not installed")
 def test_octave_files_run_and_match_pinocchio(tmp_path, exercise_model):
     files = octave_files(exercise_model("robots/puma560.yaml"))

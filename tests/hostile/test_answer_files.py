@@ -251,7 +251,7 @@ def test_the_feedback_folder_is_replaced_whole(robodyn, run):
 def test_the_command_timeout_names_the_stage_and_exits_3(robodyn, run):
     result = robodyn("check", str(run.answers), "--key", str(UNIT / "u05-e11.yaml"), "--timeout", "1",
                      "--gradebook", str(run.gradebook))
-    assert_clean_error(result, code=3, says="time limit of 1 s reached while solving the key u05-e11")
+    assert_clean_error(result, code=3, says="time limit of 1 s reached while solving u05-e11")
     assert result.stderr.count("error:") == 1
     assert not run.out.exists()
 
@@ -268,6 +268,8 @@ def test_a_timeout_while_grading_names_the_file_and_leaves_no_outputs(robodyn, r
                              + "".join(f"    {item}: '{slow}'\n" for item in items), encoding="utf-8")
     result = robodyn("check", *map(str, files), "--key", str(KEY), "--timeout", "4", "--jobs", "2",
                      "--gradebook", str(run.gradebook), "--feedback", str(run.feedback))
-    assert_clean_error(result, code=3, says=f"time limit of 4 s reached while grading {files[0]}")
+    # with two workers, whichever file the batch was waiting for is the one named
+    assert_clean_error(result, code=3, says="time limit of 4 s reached while grading ")
+    assert any(f"while grading {file} " in result.stderr for file in files), result.stderr
     assert result.stderr.count("error:") == 1
     assert not run.out.exists()

@@ -104,3 +104,25 @@ def test_solve_timeout_names_the_stage(robodyn):
 def test_a_negative_timeout_is_a_usage_error(robodyn):
     result = robodyn("render", str(ROBOTS / "panda.yaml"), "--timeout", "-1")
     assert_clean_error(result, code=2, says="--timeout must be 0 (no limit)")
+
+
+# --------------------------------------------------------------------------- output paths
+
+def test_render_never_writes_over_an_answer_file_in_the_rendered_folder(robodyn, tmp_path):
+    _exercise(tmp_path, title="Cono", statement="Un cono.", frame="1")
+    answers = tmp_path / "S01.yaml"
+    answers.write_text("student: {id: S01}\nanswers: {hostile: {mass: m}}\n", encoding="utf-8")
+    result = robodyn("render", str(tmp_path), "--format", "md", "-o", str(answers))
+    assert_clean_error(result, code=2, says="refusing to overwrite the input file")
+    assert answers.read_text(encoding="utf-8").startswith("student: {id: S01}")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["S01.yaml", "hostile.yaml"]
+
+
+def test_render_never_replaces_a_device(robodyn, tmp_path):
+    _exercise(tmp_path, title="Cono", statement="Un cono.", frame="1")
+    fifo = tmp_path / "out.md"
+    import os
+    os.mkfifo(fifo)
+    result = robodyn("render", str(tmp_path / "hostile.yaml"), "--format", "md", "-o", str(fifo))
+    assert_clean_error(result, code=2, says="not a regular file")
+    assert not fifo.is_file() and fifo.exists()
