@@ -20,7 +20,7 @@ import typer
 
 from robodyn.solvers.errors import ExerciseError
 
-from .common import Language, exit_on_error
+from .common import DEFAULT_TIMEOUT, Language, Timeout, exit_on_error
 
 __all__ = ["register"]
 
@@ -30,7 +30,6 @@ class CheckFormat(str, Enum):
     json = "json"
 
 
-DEFAULT_TIMEOUT = 600.0   # seconds for the whole command (--timeout)
 _VERDICT_STYLE = {"correct": "green", "partial": "yellow", "incorrect": "red", "invalid": "magenta"}
 
 
@@ -47,7 +46,7 @@ def register(app: typer.Typer) -> None:
         format: Annotated[CheckFormat, typer.Option("--format", "-f", help="table: a table on the terminal; json: the JSON contract.")] = CheckFormat.table,
         jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", min=1, help="Processes checking files at once (default: the number of CPUs).")] = None,
         lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the feedback.")] = Language.es,
-        timeout: Annotated[float, typer.Option("--timeout", min=0, help="Stop after this many seconds (0: no limit) with one message naming what was running; exit 3.")] = DEFAULT_TIMEOUT,
+        timeout: Timeout = DEFAULT_TIMEOUT,
     ) -> None:
         """Check students' answers: a verdict per item, feedback naming the mistake, a gradebook."""
         from robodyn.solvers.checking import (

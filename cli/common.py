@@ -6,16 +6,32 @@ from __future__ import annotations
 import functools
 import sys
 from enum import Enum
-from typing import Any, Callable, TypeVar
+from typing import Annotated, Any, Callable, TypeVar
 
 import typer
 
 from robodyn.solvers.errors import RobodynError
 
-__all__ = ["exit_on_error", "USAGE_ERROR", "Language"]
+__all__ = ["exit_on_error", "USAGE_ERROR", "Language", "Timeout", "DEFAULT_TIMEOUT"]
 
 USAGE_ERROR = 2
 F = TypeVar("F", bound=Callable[..., Any])
+
+
+# Seconds a whole command (solve, render, check) may take by default; 0 is no limit.
+DEFAULT_TIMEOUT = 600.0
+
+
+def _checked_timeout(seconds: float) -> float:
+    if seconds < 0:
+        raise typer.BadParameter(f"must be 0 (no limit) or a number of seconds, not {seconds:g}")
+    return seconds
+
+
+Timeout = Annotated[float, typer.Option(
+    "--timeout", callback=_checked_timeout,
+    help="Seconds the whole command may take (0: no limit); past it, one message names the "
+         "stage that was running and the exit code is 3.")]
 
 
 class Language(str, Enum):

@@ -20,8 +20,7 @@ from robodyn.solvers.serialize import solution_to_data
 from robodyn.solvers.solve import solve as solve_exercise
 from robodyn.solvers.time_limit import command_time_limit, stage
 
-from .common import USAGE_ERROR, Language, exit_on_error
-from .render_command import DEFAULT_TIMEOUT, checked_timeout
+from .common import DEFAULT_TIMEOUT, USAGE_ERROR, Language, Timeout, exit_on_error
 
 app = typer.Typer(
     name="robodyn",
@@ -53,10 +52,10 @@ def solve(
     format: Annotated[SolveFormat, typer.Option("--format", "-f", help="text: results and steps on the terminal; json: the JSON contract; md/tex: the step-by-step solution.")] = SolveFormat.text,
     lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the prose.")] = Language.es,
     form: Annotated[Form, typer.Option("--form", help="Robots' dynamic model: readable (as a teacher writes it), cse (temporaries, then results) or auto (cse beyond 4 joints).")] = Form.auto,
-    timeout: Annotated[float, typer.Option("--timeout", help="Seconds the whole command may take (0: no limit); past it, one message names the stage and the exit code is 3.")] = DEFAULT_TIMEOUT,
+    timeout: Timeout = DEFAULT_TIMEOUT,
 ) -> None:
     """Solve one exercise and print its results with every intermediate step."""
-    with command_time_limit(checked_timeout(timeout)):
+    with command_time_limit(timeout):
         solution = solve_exercise(load_exercise(file), form=form.value)   # each names its stage
         if format is SolveFormat.json:
             text = json.dumps(solution_to_data(solution), ensure_ascii=False, indent=2, allow_nan=False)

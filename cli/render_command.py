@@ -8,15 +8,12 @@ from typing import Annotated, Optional
 
 import typer
 
-from robodyn.cli.common import Language, exit_on_error
+from robodyn.cli.common import DEFAULT_TIMEOUT, Language, Timeout, exit_on_error
 from robodyn.solvers.errors import OutputError
 from robodyn.solvers.output_files import check_output_path
 from robodyn.solvers.time_limit import command_time_limit, stage
 
-__all__ = ["register", "collect_exercise_files", "protected_inputs", "DEFAULT_TIMEOUT", "checked_timeout"]
-
-# Seconds a whole command may take by default (--timeout; 0 is no limit).
-DEFAULT_TIMEOUT = 600.0
+__all__ = ["register", "collect_exercise_files", "protected_inputs"]
 
 _HELP = """Solve exercise files (and every exercise *.yaml in the folders given) and write ONE
 document: title, table of contents, then per exercise "Ejercicio N", its statement and
@@ -28,13 +25,6 @@ compiles). pdf needs a TeX installation and writes -o, by default `<first folder
 file name>.pdf` in the current folder. Answer files (top-level `student`) are skipped.
 --timeout bounds the whole command: past it, one message names the stage that was running
 (loading, solving, rendering, compiling the PDF) and the exit code is 3."""
-
-
-def checked_timeout(seconds: float) -> float:
-    """``--timeout`` as given, refused when negative."""
-    if seconds < 0:
-        raise OutputError(f"--timeout must be 0 (no limit) or a number of seconds, not {seconds:g}")
-    return seconds
 
 
 def collect_exercise_files(paths: list[Path]) -> list[Path]:
@@ -95,8 +85,7 @@ def register(app: typer.Typer) -> None:
         title: Annotated[Optional[str], typer.Option("--title", help="Document title.")] = None,
         form: Annotated[str, typer.Option("--form", help="Robots' dynamic model: readable, cse "
                                           "(temporaries, then results) or auto (cse beyond 4 joints).")] = "auto",
-        timeout: Annotated[float, typer.Option("--timeout", help="Seconds the whole command may "
-                                               "take (0: no limit); past it, exit code 3.")] = DEFAULT_TIMEOUT,
+        timeout: Timeout = DEFAULT_TIMEOUT,
     ) -> None:
         from robodyn.templates.rendering import FORMATS, render_document
 
@@ -105,7 +94,7 @@ def register(app: typer.Typer) -> None:
         from robodyn.solvers.robots.solver import FORMS
         if form not in FORMS:
             raise OutputError(f"unknown form {form!r}: choose one of {', '.join(FORMS)}")
-        with command_time_limit(checked_timeout(timeout)):
+        with command_time_limit(timeout):
             files = collect_exercise_files(paths)
             if fmt == "pdf" and out is None:
                 out = Path.cwd() / f"{paths[0].resolve().stem or 'robodyn'}.pdf"

@@ -28,7 +28,7 @@ from sympy.printing.pretty.pretty_symbology import pretty_symbol
 from sympy.printing.pretty.stringpict import prettyForm
 
 from robodyn.solvers.expressions.greek import GREEK
-from robodyn.solvers.unevaluated import CrossProduct, Degrees
+from robodyn.solvers.unevaluated import CrossProduct
 
 __all__ = [
     "LatexPrinter", "UnicodePrinter", "latex", "unicode", "symbol_parts", "symbol_latex",

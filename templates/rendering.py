@@ -161,7 +161,6 @@ def _heading(exercise, lang: str, word_key: str) -> str:
 def _exercise_context(solution, fmt: str, lang: str, *, with_solutions: bool,
                       figure: dict | None) -> dict[str, Any]:
     exercise = solution.exercise
-    words = catalog(lang).document
     heading = _heading(exercise, lang, "exercise")
     title = one_line(exercise.title.get(lang).strip())
     if title:

@@ -170,7 +170,7 @@ def _message(error: ExerciseError) -> str:
 # --------------------------------------------------------------------------- YAML
 
 def _read_yaml(text: str, name: str) -> StudentAnswers:
-    data, lines = read_yaml_text(text, name, finite_numbers=False)
+    data, lines = read_yaml_text(text, name, finite_numbers=False, limit=MAX_ANSWER_BYTES)
     if not is_answer_data(data):
         raise ExerciseError(None, "an answer file is a mapping with 'student' and 'answers'",
                             file=name, line=1, hint="start with 'student: {id: ..., name: ...}'")

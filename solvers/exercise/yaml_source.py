@@ -124,12 +124,13 @@ def read_yaml(path: str | Path) -> tuple[Any, Lines]:
     return read_yaml_text(text, name)
 
 
-def read_yaml_text(text: str, name: str = "<input>", *, finite_numbers: bool = True) -> tuple[Any, Lines]:
+def read_yaml_text(text: str, name: str = "<input>", *, finite_numbers: bool = True,
+                   limit: int = MAX_FILE_BYTES) -> tuple[Any, Lines]:
     """Like :func:`read_yaml` for text already in memory. ``finite_numbers=False`` lets
     ``.nan``/``.inf`` through as floats, for a reader that judges each value on its own
     (an answer file: one such answer is that item's problem, not the whole file's)."""
-    if len(text) > MAX_FILE_BYTES:
-        raise _too_large(name, MAX_FILE_BYTES)
+    if len(text) > limit:
+        raise _too_large(name, limit)
     if text.startswith("\ufeff"):
         text = text[1:]
     bad = _FORBIDDEN.search(text)

@@ -103,7 +103,7 @@ def test_solve_timeout_names_the_stage(robodyn):
 
 def test_a_negative_timeout_is_a_usage_error(robodyn):
     result = robodyn("render", str(ROBOTS / "panda.yaml"), "--timeout", "-1")
-    assert_clean_error(result, code=2, says="--timeout must be 0 (no limit)")
+    assert_clean_error(result, code=2, says="must be 0 (no limit)")
 
 
 # --------------------------------------------------------------------------- output paths

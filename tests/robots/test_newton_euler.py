@@ -3,9 +3,8 @@ and agreement with Euler-Lagrange (symbolically, exactly)."""
 
 import sympy as sp
 
-from robodyn.solvers.robots.euler_lagrange import euler_lagrange
 from robodyn.solvers.robots.kinematics import forward_kinematics
-from robodyn.solvers.exercise.model import Link, Robot, Tool
+from robodyn.solvers.exercise.model import Link, Robot
 from robodyn.solvers.robots.newton_euler import newton_euler
 from robodyn.solvers.robots.simplify import vanishes
 

@@ -11,13 +11,12 @@ import pytest
 import sympy as sp
 import yaml
 
-from robodyn.solvers.exercise.model import Exercise, Link, Robot, RobotProblem, Text, Tool
 from robodyn.solvers.robots.simplify import matrices_equal, vanishes
 from robodyn.solvers.robots.solver import solve_robot
 
 from support.textbook_robots import pointer, scara_rrp_standard
-from support.unit05_robots import (L1, L2, L3, L4, Le, P, R, Z, c, d1, e10_robot, e11_robot, exercise, g,
-                                   l1, l2, l3, l4, m1, m2, m3, m4, s, t1, t2, t3, t4)
+from support.unit05_robots import (L1, L2, L3, L4, Le, P, R, c, d1, e10_robot, e11_robot, exercise, g, l2,
+                                   l3, l4, m1, m2, m3, m4, s, t1, t2, t3, t4)
 
 ROOT = Path(__file__).resolve().parents[2]
 @pytest.fixture(scope="module")
