@@ -50,9 +50,9 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Check students' answers: a verdict per item, feedback naming the mistake, a gradebook."""
         from robodyn.solvers.checking import (
-            Settings, answer_files, check_batch, check_outputs, key_files, load_keys, report_to_data,
-            write_feedback, write_gradebook,
+            Settings, answer_files, check_batch, check_outputs, key_files, load_keys, write_gradebook,
         )
+        from robodyn.templates.check_report import report_to_data, write_feedback
         from robodyn.solvers.time_limit import command_time_limit, stage
         from robodyn.templates.feedback_text import printable
 

@@ -29,12 +29,12 @@ from robodyn.solvers.checking.check import check_item, check_student
 from robodyn.solvers.checking.diagnosis import Diagnosis
 from robodyn.solvers.checking.keys import AnswerKey, build_key, key_files, load_keys
 from robodyn.solvers.checking.outputs import check_outputs
-from robodyn.solvers.checking.report import report_to_data, write_feedback, write_gradebook
+from robodyn.solvers.checking.report import write_gradebook
 from robodyn.solvers.checking.results import CheckReport, ItemResult, Settings, StudentResult
 
 __all__ = [
     "AnswerItem", "StudentAnswers", "FileError", "read_answers", "answer_files",
     "MAX_ANSWER_BYTES", "MAX_CELL_CHARS", "AnswerKey", "build_key", "key_files", "load_keys",
     "check_item", "check_student", "check_batch", "Diagnosis", "ItemResult", "StudentResult",
-    "CheckReport", "Settings", "report_to_data", "write_gradebook", "write_feedback", "check_outputs",
+    "CheckReport", "Settings", "write_gradebook", "check_outputs",
 ]

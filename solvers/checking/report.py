@@ -1,10 +1,10 @@
-"""A check report -> its outputs: JSON data, the gradebook CSV, the feedback folder.
+"""A check report -> its data outputs: the gradebook CSV and the feedback files' names.
 
-In: a :class:`~robodyn.solvers.checking.results.CheckReport` and a language. Out:
-``report_to_data`` (the check output JSON contract, docs/answers.md), ``write_gradebook``
-(CSV ``student_id, student_name, exercise, item, verdict, score, max_score``) and
-``write_feedback`` (one Markdown document per student, ``<student_id>.md``, worded by
-:mod:`robodyn.templates.feedback`; the folder is replaced as a whole).
+In: a :class:`~robodyn.solvers.checking.results.CheckReport`. Out: ``write_gradebook``
+(CSV ``student_id, student_name, exercise, item, verdict, score, max_score``: verdicts and
+numbers, no sentences) and ``feedback_file_names`` (one bounded, safe name per student).
+What is worded for people — the JSON's feedback sentences and the feedback documents —
+is :mod:`robodyn.templates.check_report`'s.
 
 Gradebook cells a spreadsheet would run as a formula (starting with ``=``, ``+``, ``-``,
 ``@``, a tab or a carriage return) get a leading ``'`` unless they are numbers (OWASP):
@@ -20,20 +20,18 @@ import io
 from pathlib import Path
 from typing import Any, Iterable
 
-from robodyn.solvers.checking.outputs import check_outputs, file_stem, write_folder
-from robodyn.solvers.checking.results import CheckReport, ItemResult
+from robodyn.solvers.checking.outputs import check_outputs, file_stem
+from robodyn.solvers.checking.results import CheckReport
 from robodyn.solvers.output_files import write_atomic
-from robodyn.templates.feedback import feedback_markdown
-from robodyn.templates.feedback_text import describe_all
 
-__all__ = ["report_to_data", "write_gradebook", "write_feedback", "feedback_file_names",
-           "neutralised", "GRADEBOOK_COLUMNS"]
+__all__ = ["write_gradebook", "feedback_file_names", "neutralised", "score_number",
+           "GRADEBOOK_COLUMNS"]
 
 GRADEBOOK_COLUMNS = ("student_id", "student_name", "exercise", "item", "verdict", "score", "max_score")
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
 
 
-def _number(value: float) -> int | float:
+def score_number(value: float) -> int | float:
     """9.0 -> 9, 0.6666666 -> 0.6667: scores read like a teacher writes them."""
     value = round(float(value), 4)
     return int(value) if value.is_integer() else value
@@ -50,24 +48,6 @@ def neutralised(cell: Any) -> Any:
     return cell
 
 
-def _item_data(item: ItemResult, lang: str) -> dict[str, Any]:
-    return {"exercise": item.exercise, "item": item.item, "answer": item.answer,
-            "verdict": item.verdict, "score": _number(item.score), "max_score": _number(item.max_score),
-            "feedback": describe_all(item.diagnoses, lang, "text", item.joints),
-            "note": describe_all(item.notes, lang, "text", item.joints)}
-
-
-def report_to_data(report: CheckReport, lang: str = "es") -> dict[str, Any]:
-    """The JSON object of ``robodyn check --format json``."""
-    return {
-        "students": [{"id": s.id, "name": s.name, "source": s.source, "score": _number(s.score),
-                      "max_score": _number(s.max_score),
-                      "items": [_item_data(item, lang) for item in s.items]}
-                     for s in report.students],
-        "errors": [{"file": e.file, "line": e.line, "message": e.message} for e in report.errors],
-    }
-
-
 def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[Path] = ()) -> None:
     """One row per graded item, UTF-8 CSV with a header, written atomically (never over
     one of ``protect``, the input files, nor over a device, FIFO or folder)."""
@@ -79,7 +59,7 @@ def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[
         for item in student.items:
             writer.writerow([neutralised(cell) for cell in (
                 student.id, student.name, item.exercise, item.item, item.verdict,
-                _number(item.score), _number(item.max_score))])
+                score_number(item.score), score_number(item.max_score))])
     write_atomic(path, buffer.getvalue(), protect=protect)
 
 
@@ -97,13 +77,3 @@ def feedback_file_names(report: CheckReport) -> list[str]:
         used.add(candidate)
         names.append(f"{candidate}.md")
     return names
-
-
-def write_feedback(folder: str | Path, report: CheckReport, lang: str = "es", *,
-                   protect: Iterable[Path] = ()) -> list[Path]:
-    """Replace ``folder`` with one feedback document per student; returns the paths written.
-    Refused (OutputError) when the folder holds or is inside one of ``protect`` (the inputs)."""
-    check_outputs(None, Path(folder), protect)
-    documents = {name: feedback_markdown(student, lang)
-                 for name, student in zip(feedback_file_names(report), report.students)}
-    return write_folder(folder, documents)

@@ -10,9 +10,8 @@ import pytest
 
 from robodyn.solvers.checking.answers import FileError
 from robodyn.solvers.checking.diagnosis import Diagnosis
-from robodyn.solvers.checking.report import (
-    feedback_file_names, neutralised, report_to_data, write_feedback, write_gradebook,
-)
+from robodyn.solvers.checking.report import feedback_file_names, neutralised, write_gradebook
+from robodyn.templates.check_report import report_to_data, write_feedback
 from robodyn.solvers.checking.results import CheckReport, ItemResult, StudentResult
 from robodyn.solvers.errors import OutputError
 
