@@ -12,7 +12,7 @@ import typer
 
 from robodyn.solvers.errors import RobodynError
 
-__all__ = ["exit_on_error", "USAGE_ERROR", "Language", "Timeout", "DEFAULT_TIMEOUT"]
+__all__ = ["exit_on_error", "USAGE_ERROR", "Language", "Timeout", "DEFAULT_TIMEOUT", "MAX_TIMEOUT"]
 
 USAGE_ERROR = 2
 F = TypeVar("F", bound=Callable[..., Any])
@@ -22,9 +22,13 @@ F = TypeVar("F", bound=Callable[..., Any])
 DEFAULT_TIMEOUT = 600.0
 
 
+MAX_TIMEOUT = 7 * 24 * 3600.0   # a week: beyond it a timer is no bound anyone means
+
+
 def _checked_timeout(seconds: float) -> float:
-    if seconds < 0:
-        raise typer.BadParameter(f"must be 0 (no limit) or a number of seconds, not {seconds:g}")
+    if not (0 <= seconds <= MAX_TIMEOUT):   # also refuses nan, which compares false
+        raise typer.BadParameter(f"must be 0 (no limit) or a number of seconds up to "
+                                 f"{MAX_TIMEOUT:g}, not {seconds:g}")
     return seconds
 
 

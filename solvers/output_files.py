@@ -1,10 +1,11 @@
 """Writing output files safely: atomically, never over an input, never onto a device.
 
 An output is written to a temporary file beside it and renamed over it (``os.replace``), so
-a reader sees the old file or the new one, never half of one. The temporary file's name
-carries the writer's process id (``.<name>.rd<pid>-<random>.tmp``): an interrupted write
-removes its own temporary file, and one left by a killed process (``kill -9`` runs no
-clean-up) is removed by the next write into the same folder once that process is gone.
+a reader sees the old file or the new one, never half of one. A temporary file's (or
+folder's) name carries the writer's process id (``.<name>.rd<pid>-<random>.tmp``, from
+:func:`temporary_prefix`): an interrupted write removes its own, and one left by a killed
+process (``kill -9`` runs no clean-up) is removed by the next write into the same folder
+once that process is gone.
 
 >>> import tempfile, pathlib
 >>> folder = pathlib.Path(tempfile.mkdtemp())
@@ -18,6 +19,7 @@ from __future__ import annotations
 
 import os
 import re
+import shutil
 import stat
 import tempfile
 from pathlib import Path
@@ -25,10 +27,18 @@ from typing import Iterable
 
 from robodyn.solvers.errors import OutputError
 
-__all__ = ["write_atomic", "check_output_path", "remove_stale_temporaries"]
+__all__ = ["write_atomic", "check_output_path", "remove_stale_temporaries", "temporary_prefix",
+           "TEMPORARY_SUFFIX"]
 
 _NAME_BUDGET = 120   # characters of the output's name kept in its temporary file's name
 _TEMPORARY = re.compile(r"^\..*\.rd(\d+)-[A-Za-z0-9_]+\.tmp$")
+TEMPORARY_SUFFIX = ".tmp"
+
+
+def temporary_prefix(name: str) -> str:
+    """The prefix of this process's temporary files and folders for the output ``name``
+    (give it to ``tempfile.mkstemp``/``mkdtemp`` with ``suffix=TEMPORARY_SUFFIX``)."""
+    return f".{name[:_NAME_BUDGET]}.rd{os.getpid()}-"
 
 
 def check_output_path(path: str | Path, *, protect: Iterable[str | Path] = ()) -> Path:
@@ -51,7 +61,7 @@ def check_output_path(path: str | Path, *, protect: Iterable[str | Path] = ()) -
 
 
 def remove_stale_temporaries(folder: str | Path) -> None:
-    """Remove temporary files that a killed robodyn process left in ``folder``."""
+    """Remove temporary files and folders that a killed robodyn process left in ``folder``."""
     try:
         entries = list(os.scandir(folder))
     except OSError:
@@ -60,7 +70,10 @@ def remove_stale_temporaries(folder: str | Path) -> None:
         match = _TEMPORARY.match(entry.name)
         if match and not _alive(int(match.group(1))):
             try:
-                os.unlink(entry.path)
+                if entry.is_dir(follow_symlinks=False):
+                    shutil.rmtree(entry.path, ignore_errors=True)
+                else:
+                    os.unlink(entry.path)
             except OSError:
                 pass
 
@@ -85,8 +98,8 @@ def write_atomic(path: str | Path, data: str | bytes, *, protect: Iterable[str |
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         remove_stale_temporaries(path.parent)
-        handle, temporary = tempfile.mkstemp(dir=path.parent, suffix=".tmp",
-                                             prefix=f".{path.name[:_NAME_BUDGET]}.rd{os.getpid()}-")
+        handle, temporary = tempfile.mkstemp(dir=path.parent, suffix=TEMPORARY_SUFFIX,
+                                             prefix=temporary_prefix(path.name))
     except OSError as error:
         raise OutputError(f"{path}: cannot write ({error.strerror})") from None
     payload = data.encode("utf-8") if isinstance(data, str) else data

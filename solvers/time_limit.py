@@ -140,8 +140,8 @@ def current_stage() -> str:
 def command_time_limit(seconds: float | None) -> Iterator[None]:
     """Bound a whole command: past ``seconds`` (none if 0 or None) raise
     :class:`TimeLimitError` naming the stage that was running."""
-    if not seconds or seconds <= 0:
-        yield
+    if not seconds or seconds <= 0 or seconds != seconds or seconds == float("inf"):
+        yield   # no limit (0, None, or a bound no timer can hold)
         return
     _interrupted.clear()
     with time_limit(seconds) as limit:

@@ -60,3 +60,15 @@ def test_a_killed_writers_temporary_is_removed_by_the_next_write(tmp_path):
     write_atomic(tmp_path / "grades.csv", "id,score")
     assert not leftover.exists() and mine.exists() and unrelated.exists()
     remove_stale_temporaries(tmp_path / "missing")   # a folder that is gone is no error
+
+
+def test_a_killed_writers_temporary_folder_is_removed_too(tmp_path):
+    from robodyn.solvers.checking.outputs import write_folder
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True)
+    leftover = tmp_path / f".fb.rd{dead.stdout.strip()}-k2j4.tmp"
+    (leftover / "S01.md").parent.mkdir()
+    (leftover / "S01.md").write_text("half a class")
+    write_folder(tmp_path / "fb", {"S02.md": "# S02"})
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fb"]
+    assert [p.name for p in (tmp_path / "fb").iterdir()] == ["S02.md"]

@@ -19,6 +19,7 @@ time limit, which always passes through.
 from __future__ import annotations
 
 import os
+import signal
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
@@ -44,12 +45,27 @@ def _init_worker(keys: Mapping[str, AnswerKey], settings: Settings) -> None:
     _worker_keys, _worker_settings = keys, settings
 
 
-def _init_process(keys: Mapping[str, AnswerKey], settings: Settings) -> None:
+def _init_process(keys: Mapping[str, AnswerKey], settings: Settings, parent: int) -> None:
     """A forked worker: forget the limits it inherited (the command's limit is the parent's
     to enforce; a copy here would fire in the worker and come back as a foreign exception)."""
     from robodyn.solvers.time_limit import forget_inherited_limits
+    _die_with_parent(parent)
     forget_inherited_limits()
     _init_worker(keys, settings)
+
+
+def _die_with_parent(parent: int) -> None:
+    """Ask Linux to kill this worker when the checking process ``parent`` dies, even by
+    SIGKILL (which runs no clean-up there): no orphan goes on grading. Elsewhere a no-op."""
+    try:
+        import ctypes
+        libc = ctypes.CDLL(None, use_errno=True)
+        pr_set_pdeathsig = 1
+        libc.prctl(pr_set_pdeathsig, signal.SIGKILL, 0, 0, 0)
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent:   # the parent died before the request took effect
+        os._exit(1)
 
 
 def _source(task: Task) -> str:
@@ -83,7 +99,7 @@ def _pool_round(tasks: Sequence[Task], indices: Sequence[int], outcomes: list, j
                 advance: Callable[[], None]) -> list[int]:
     """Grade ``indices`` in one pool; returns those lost because a worker died."""
     pool = ProcessPoolExecutor(max_workers=min(jobs, len(indices)), initializer=_init_process,
-                               initargs=(dict(keys), settings))
+                               initargs=(dict(keys), settings, os.getpid()))
     lost: list[int] = []
     finished = False
     try:

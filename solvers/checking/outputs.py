@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Iterable, Mapping
 
 from robodyn.solvers.errors import OutputError
+from robodyn.solvers.output_files import TEMPORARY_SUFFIX, remove_stale_temporaries, temporary_prefix
 
 __all__ = ["check_outputs", "write_folder", "file_stem", "MAX_STEM_BYTES", "HASH_CHARS"]
 
@@ -93,7 +94,9 @@ def write_folder(folder: str | Path, files: Mapping[str, str]) -> list[Path]:
     folder = Path(folder)
     try:
         folder.parent.mkdir(parents=True, exist_ok=True)
-        temporary = Path(tempfile.mkdtemp(dir=folder.parent, prefix=f".{folder.name}.", suffix=".tmp"))
+        remove_stale_temporaries(folder.parent)
+        temporary = Path(tempfile.mkdtemp(dir=folder.parent, prefix=temporary_prefix(folder.name),
+                                          suffix=TEMPORARY_SUFFIX))
     except OSError as error:
         raise OutputError(f"{folder}: cannot create the feedback folder ({error.strerror})") from None
     try:
@@ -104,7 +107,8 @@ def write_folder(folder: str | Path, files: Mapping[str, str]) -> list[Path]:
             (temporary / name).write_text(text, encoding="utf-8")
         if folder.is_dir() and not folder.is_symlink():
             if not _exchange(temporary, folder):
-                old = Path(tempfile.mkdtemp(dir=folder.parent, prefix=f".{folder.name}.", suffix=".old"))
+                old = Path(tempfile.mkdtemp(dir=folder.parent, prefix=temporary_prefix(folder.name),
+                                            suffix=TEMPORARY_SUFFIX))
                 os.rename(folder, old / folder.name)
                 os.rename(temporary, folder)
                 temporary = old

@@ -273,3 +273,51 @@ def test_a_timeout_while_grading_names_the_file_and_leaves_no_outputs(robodyn, r
     assert any(f"while grading {file} " in result.stderr for file in files), result.stderr
     assert result.stderr.count("error:") == 1
     assert not run.out.exists()
+
+
+def _children(pid: int) -> set[int]:
+    found = set()
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid:
+                found.add(int(entry.name))
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
+def test_workers_die_with_a_killed_check(run):
+    import signal
+    import subprocess
+    import sys
+    import time
+    slow = "(" + " + ".join(f"m*a^{n % 5 + 1}*sin(b)^{n % 7 + 1}" for n in range(100)) + ")^2"
+    for n in range(6):
+        (run.answers / f"slow{n}.yaml").write_text(
+            f"student: {{id: W{n}}}\nanswers:\n  h-box:\n" + "".join(
+                f"    {item}: '{slow}'\n" for item in ("mass", "center_of_mass.1", "center_of_mass.2")),
+            encoding="utf-8")
+    check = subprocess.Popen([sys.executable, "-c", "from robodyn.cli.main import main; main()", "check",
+                              str(run.answers), "--key", str(KEY), "--jobs", "2", "--timeout", "120"],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        workers: set[int] = set()
+        while time.monotonic() < deadline and len(workers) < 2 and check.poll() is None:
+            workers = _children(check.pid)
+            time.sleep(0.1)
+        assert len(workers) >= 2, "the batch never started its workers"
+        check.send_signal(signal.SIGKILL)   # no clean-up runs in the checking process
+        check.wait()
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline and any(Path(f"/proc/{w}").exists() for w in workers):
+            time.sleep(0.1)
+        survivors = [w for w in workers if Path(f"/proc/{w}").exists()
+                     and "Z" not in (Path(f"/proc/{w}") / "stat").read_text().rsplit(")", 1)[1].split()[0]]
+        assert survivors == [], f"worker processes {survivors} outlived the killed check"
+    finally:
+        if check.poll() is None:
+            check.kill()

@@ -126,3 +126,9 @@ def test_render_never_replaces_a_device(robodyn, tmp_path):
     result = robodyn("render", str(tmp_path / "hostile.yaml"), "--format", "md", "-o", str(fifo))
     assert_clean_error(result, code=2, says="not a regular file")
     assert not fifo.is_file() and fifo.exists()
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "1e20", "1e400"])
+def test_a_timeout_no_timer_can_hold_is_a_usage_error(robodyn, value):
+    result = robodyn("solve", str(ROBOTS.parent / "unidad05" / "u05-e03.yaml"), "--timeout", value)
+    assert_clean_error(result, code=2, says="must be 0 (no limit) or a number of seconds up to")
