@@ -60,12 +60,14 @@ def exercise_files(paths, *, recursive: bool = False, hint: str | None = None) -
 
 
 def is_exercise_file(path: str | Path) -> bool:
-    """Cheap check used when scanning folders: a YAML mapping with ``id`` and ``kind``."""
+    """Used when scanning folders: every YAML file but an answer file (a mapping with a
+    top-level ``student``), so an exercise with a mistyped ``kind`` is reported by the load,
+    never silently left out of a set."""
     try:
         data, _ = read_yaml(path)
     except ExerciseError:
         return True  # let the real load report the problem
-    return isinstance(data, dict) and "kind" in data and "student" not in data
+    return not (isinstance(data, dict) and "student" in data)
 
 
 class SymbolRoles:

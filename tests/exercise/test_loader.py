@@ -161,3 +161,16 @@ def test_custom_region_bound_may_only_use_outer_coordinates(tmp_path):
     """
     error = error_of(write(tmp_path, text))
     assert error.key == "body.region.bounds.z" and "integrated before" in error.message
+
+
+def test_a_folder_never_drops_an_exercise_with_a_mistyped_kind(tmp_path):
+    from robodyn.solvers.exercise.loader import exercise_files
+    (tmp_path / "good.yaml").write_text((UNIT / "u05-e03.yaml").read_text(encoding="utf-8"), encoding="utf-8")
+    typo = (UNIT / "u05-e03.yaml").read_text(encoding="utf-8").replace("kind:", "knd:", 1)
+    (tmp_path / "typo.yaml").write_text(typo, encoding="utf-8")
+    (tmp_path / "S01.yaml").write_text("student: {id: S01}\nanswers: {}\n", encoding="utf-8")
+    found = [p.name for p in exercise_files([tmp_path])]
+    assert found == ["good.yaml", "typo.yaml"]          # the answer file alone is skipped
+    with pytest.raises(ExerciseError) as caught:
+        load_exercise(tmp_path / "typo.yaml")
+    assert "knd" in str(caught.value) or "kind" in str(caught.value)
