@@ -109,12 +109,14 @@ def forget_inherited_limits() -> None:
     _active.clear()
     _stages.clear()
     _interrupted.clear()
+    _command_limits.clear()
 
 
 # --------------------------------------------------------------------------- a command's limit
 
 _stages: list[str] = []
-_interrupted: list[str] = []   # the innermost stage a time limit cut, while it unwinds
+_interrupted: list[str] = []   # the innermost stage the command's limit cut, while it unwinds
+_command_limits: list[_Limit] = []
 
 
 @contextmanager
@@ -123,8 +125,10 @@ def stage(description: str) -> Iterator[None]:
     _stages.append(description)
     try:
         yield
-    except TimeLimitExceeded:
-        if not _interrupted:
+    except TimeLimitExceeded as error:
+        # only the command's own limit names a stage: an inner one (one answer's) is caught
+        # inside and must not leave its stage behind for a later message
+        if not _interrupted and any(error.owner is limit for limit in _command_limits):
             _interrupted.append(description)
         raise
     finally:
@@ -145,7 +149,11 @@ def command_time_limit(seconds: float | None) -> Iterator[None]:
         return
     _interrupted.clear()
     with time_limit(seconds) as limit:
-        yield
+        _command_limits.append(limit)
+        try:
+            yield
+        finally:
+            _command_limits.remove(limit)
     if limit.expired:
         running = _interrupted[0] if _interrupted else current_stage()
         _interrupted.clear()

@@ -50,3 +50,15 @@ def test_except_exception_cannot_swallow_a_time_limit():
                     swallowed = True
     assert not swallowed
     assert issubclass(TimeLimitExceeded, BaseException) and not issubclass(TimeLimitExceeded, Exception)
+
+
+def test_an_inner_limit_caught_inside_a_stage_does_not_name_that_stage_later():
+    with pytest.raises(TimeLimitError) as caught:
+        with command_time_limit(0.5):
+            with time_limit(0.05) as answer:   # one answer's budget, spent and caught
+                with stage("grading A.yaml"):
+                    _spin()
+            assert answer.expired
+            with stage("grading B.yaml"):
+                _spin()
+    assert caught.value.stage == "grading B.yaml"
