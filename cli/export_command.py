@@ -6,14 +6,16 @@ lists the same names for typer (importing the registry would load sympy at start
 
 from __future__ import annotations
 
+import re
 from enum import Enum
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
-from robodyn.cli.common import exit_on_error
-from robodyn.solvers.output_files import write_atomic
+from robodyn.cli.common import DEFAULT_TIMEOUT, Timeout, exit_on_error
+from robodyn.solvers.output_files import check_output_path, write_atomic
+from robodyn.solvers.time_limit import command_time_limit, stage
 from robodyn.solvers.errors import OutputError
 
 __all__ = ["register", "Target"]
@@ -48,6 +50,17 @@ def _write(path: Path, text: str, protected: Path) -> None:
     write_atomic(path, text, protect=(protected,))
 
 
+def _check_c_output(output: Path) -> None:
+    """The C source's name also names its header (``#include "<name>.h"`` and the include
+    guard): it must be a plain file name ending in ``.c``."""
+    if output.suffix != ".c":
+        raise OutputError(f"-o {output}: give the C source's name, ending in .c (the header "
+                          "is written beside it with the suffix .h)")
+    if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_.-]*", output.name):
+        raise OutputError(f"-o {output}: a C file name here is letters, digits, '_', '-' and '.', "
+                          "starting with a letter (it is written into #include and the guard)")
+
+
 def _model(file: Path):
     from robodyn.solvers.robots.cse import fast_model
     from robodyn.solvers.exercise.loader import load_exercise
@@ -69,6 +82,7 @@ def register(app: typer.Typer) -> None:
         target: Annotated[Target, typer.Option("--target", "--lang", help="python, c or octave (--lang is an alias).")] = Target.python,
         output: Annotated[Optional[Path], typer.Option("--output", "-o", help="File to write (python, c) or folder (octave); stdout if absent (python, c).")] = None,
         prefix: Annotated[str, typer.Option("--prefix", help="Replaces 'robodyn_' in C and Octave function names.")] = "robodyn_",
+        timeout: Timeout = DEFAULT_TIMEOUT,
     ) -> None:
         from robodyn.solvers.export import TARGETS
 
@@ -77,11 +91,18 @@ def register(app: typer.Typer) -> None:
             raise OutputError(f"--prefix '{prefix}' is not a valid C/Octave identifier start")
         if language.standalone is None and output is None:
             raise OutputError(f"--target {language.name} writes one file per function: give a folder with -o")
-        model = _model(file)
-        source = file.name
-        if output is None:
-            typer.echo(language.standalone(model, prefix, source), nl=False)
-            return
-        for path, text in language.files(model, output, prefix, source).items():
-            _write(path, text, file)
+        if output is not None and language.name == "c":
+            _check_c_output(output)
+        with command_time_limit(timeout):
+            model = _model(file)
+            source = file.name
+            if output is None:
+                typer.echo(language.standalone(model, prefix, source), nl=False)
+                return
+            with stage("writing the code"):
+                written = language.files(model, output, prefix, source)
+                for path in written:    # every target checked before the first is written
+                    check_output_path(path, protect=(file,))
+                for path, text in written.items():
+                    _write(path, text, file)
         typer.echo(f"wrote {output}", err=True)

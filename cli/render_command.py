@@ -56,13 +56,17 @@ def _solve_all(files: list[Path], form: str = "auto"):
                        key=lambda e: (e.number is None, e.number or 0, str(e.id)))
     if not sys.stderr.isatty() or len(exercises) < 2:
         return [solve(e, form=form) for e in exercises]
+    from rich.markup import escape
     from rich.progress import Progress
+
+    from robodyn.templates.feedback_text import printable
 
     solutions = []
     with Progress(transient=True) as progress:
         task = progress.add_task("solving", total=len(exercises))
         for exercise in exercises:
-            progress.update(task, description=f"solving {exercise.id}")
+            # an id is text from the file: never rich markup (links, blinking, a crash)
+            progress.update(task, description=f"solving {escape(printable(str(exercise.id)))}")
             solutions.append(solve(exercise, form=form))
             progress.advance(task)
     return solutions

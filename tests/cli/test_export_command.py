@@ -93,3 +93,23 @@ def test_export_of_a_body_exercise_is_a_clear_error(app):
     result = CliRunner().invoke(app, ["export", str(EXERCISES / "unidad05" / "u05-e09.yaml")])
     assert result.exit_code == 2
     assert "only robot exercises" in result.output
+
+
+@pytest.mark.parametrize("name", ["y\nint injected = 1;\n.c", 'x".c', "9.c", "foo.h", "robot"])
+def test_a_c_output_name_that_would_break_the_include_or_the_guard_is_refused(app, tmp_path, name):
+    result = CliRunner().invoke(app, ["export", str(E10), "--target", "c", "-o", str(tmp_path / name)])
+    assert result.exit_code == 2 and "-o" in result.output
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_every_output_is_checked_before_the_first_is_written(app, tmp_path):
+    (tmp_path / "dir.c").mkdir()      # the source's name is taken by a folder
+    result = CliRunner().invoke(app, ["export", str(E10), "--target", "c", "-o", str(tmp_path / "dir.c")])
+    assert result.exit_code == 2 and "a folder" in result.output
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["dir.c"]   # no dir.h left behind
+
+
+def test_export_takes_a_timeout(app, tmp_path):
+    result = CliRunner().invoke(app, ["export", str(E10), "--timeout", "0.01", "-o", str(tmp_path / "m.py")])
+    assert result.exit_code == 3 and "time limit of 0.01 s" in result.output
+    assert list(tmp_path.iterdir()) == []
