@@ -54,8 +54,13 @@ MAX_ALIASES = 100
 MAX_EXPANDED_NODES = 50_000
 
 # what may appear in the text: tab, LF, CR and printable Unicode (no C0/C1 controls, DEL,
-# surrogates or U+FFFE/U+FFFF)
-_FORBIDDEN = re.compile("[^\t\n\r\x20-\x7e\xa0-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
+# surrogates or U+FFFE/U+FFFF), and none of the invisible characters that change how text
+# reads on a terminal or a page: line and paragraph separators (U+2028, U+2029), bidi
+# embeddings, overrides and isolates (U+202A-U+202E, U+2066-U+2069), a byte-order mark
+# inside the text (U+FEFF) and tag characters (U+E0000-U+E007F). Joiners and the
+# left-to-right/right-to-left marks stay: names in many scripts need them.
+_FORBIDDEN = re.compile("[^\t\n\r\x20-\x7e\xa0-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]"
+                        "|[\u2028-\u202e\u2066-\u2069\ufeff\U000e0000-\U000e007f]")
 
 
 def read_bytes(path: str | Path, limit: int = MAX_FILE_BYTES) -> bytes:

@@ -206,3 +206,15 @@ def test_non_utf8_names_the_line(tmp_path):
     with pytest.raises(ExerciseError) as info:
         read_yaml(path)
     assert info.value.line == 2 and "byte 0xe9 is not UTF-8" in info.value.message
+
+
+@pytest.mark.parametrize("character", ["\u202e", "\u2066", "\u2028", "\ufeff", "\U000e0041"])
+def test_invisible_characters_that_reorder_or_break_text_are_refused(character):
+    with pytest.raises(ExerciseError) as caught:
+        read_yaml_text(f"id: x\ntitle: 'abc{character}def'\n", "e.yaml")
+    assert caught.value.line == 2 and f"U+{ord(character):04X}" in str(caught.value)
+
+
+def test_joiners_and_direction_marks_that_names_need_are_kept():
+    data, _ = read_yaml_text("name: 'می\u200cخواهم \u200f'\n", "e.yaml")
+    assert "\u200c" in data["name"] and "\u200f" in data["name"]
