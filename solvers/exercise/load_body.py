@@ -168,6 +168,9 @@ def _body_values(r: FieldReader, body: m.Body) -> dict[sp.Symbol, m.Quantity]:
             value, unit, si = parse_quantity(repr(raw) if isinstance(raw, float) else str(raw))
         except ExpressionError as error:
             raise r.error(vp, str(error), hint="write e.g. 100 mm or 2700 kg/m^3") from None
+        if symbol.is_positive and not si > 0:
+            raise r.error(vp, f"{name} = {raw} is not positive, but {name} is a size, mass or "
+                              "density of the body", hint="give a number greater than 0")
         result[symbol] = m.Quantity(value=value, unit=unit, si=si)
     return result
 

@@ -172,5 +172,10 @@ def _robot_values(r: FieldReader, robot: m.Robot) -> dict[sp.Symbol, sp.Expr]:
         value = r.expression(vp)
         if value.free_symbols:
             raise r.error(vp, "a value must be a number", hint="e.g. 0.5 or 9.81")
-        result[r.symbol(str(name))] = value
+        symbol = r.symbol(str(name))
+        if symbol.is_positive and value.is_negative:
+            raise r.error(vp, f"{name} = {value} is negative, but {name} is taken as positive "
+                              "(a mass, a length or a principal inertia)",
+                          hint="give 0 or a positive number, or write the sign into the DH table")
+        result[symbol] = value
     return result

@@ -84,3 +84,45 @@ def test_out_of_range_and_units_directly():
         parse_unit(f"m^-{MAX_UNIT_EXPONENT + 1}")
     assert parse_quantity("2.5e3 mm") == (2500, "mm", sp.Rational(5, 2))
     assert parse_quantity("-3e-2") == (sp.Rational(-3, 100), "", sp.Rational(-3, 100))
+
+
+@pytest.mark.parametrize("value", ["-2", "0", "-0.5 mm"])
+def test_a_body_size_that_is_not_positive_is_physical_nonsense(tmp_path, value):
+    path = tmp_path / "cyl.yaml"
+    path.write_text(textwrap.dedent(f"""\
+        id: cyl
+        kind: body
+        title: t
+        statement: s
+        body:
+          shape: cylinder
+          dimensions: {{radius: R, height: h}}
+          density: rho
+        values: {{R: 1, h: {value}, rho: 1000}}
+        """), encoding="utf-8")
+    with pytest.raises(ExerciseError) as caught:
+        load_exercise(path)
+    assert caught.value.key == "values.h" and caught.value.line == 9
+    assert "not positive" in caught.value.message
+
+
+def test_a_negative_robot_mass_is_refused_and_zero_is_kept(tmp_path):
+    robot = textwrap.dedent("""\
+        id: r1
+        kind: robot
+        title: t
+        statement: s
+        robot:
+          convention: modified
+          gravity: [0, 0, -g]
+          links:
+            - {joint: revolute, q: theta1, a: 0, mass: m1, com: [l1, 0, 0], inertia: [I1, I1, I1]}
+        values: {m1: MASS, l1: 0.5, g: 9.81, I1: 0.1}
+        """)
+    path = tmp_path / "r1.yaml"
+    path.write_text(robot.replace("MASS", "-2"), encoding="utf-8")
+    with pytest.raises(ExerciseError) as caught:
+        load_exercise(path)
+    assert caught.value.key == "values.m1" and "negative" in caught.value.message
+    path.write_text(robot.replace("MASS", "0"), encoding="utf-8")
+    assert load_exercise(path).problem.values[sp.Symbol("m1", positive=True)] == 0
