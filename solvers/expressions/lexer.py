@@ -20,10 +20,8 @@ import re
 
 from robodyn.solvers.expressions.greek import PARSER_NAMES as GREEK
 from robodyn.solvers.expressions.latex_lexer import LatexLexer
-from robodyn.solvers.expressions.tokens import (  # noqa: F401  (the token kinds, re-exported)
-    AMP, BEGIN, COMMA, END, EOF, FRAC, FUNC, FUNCTION_NAMES, LBRACE, LBRACK, LPAREN,
-    MAX_NUMBER_DIGITS, NAME, NUM, OP, RBRACE, RBRACK, ROWSEP, RPAREN, BaseLexer, Name, Token,
-    starts_number,
+from robodyn.solvers.expressions.tokens import (
+    EOF, FUNC, FUNCTION_NAMES, MAX_NUMBER_DIGITS, NAME, BaseLexer, Name, Token, starts_number,
 )
 from robodyn.solvers.expressions.unicode_input import normalize
 
