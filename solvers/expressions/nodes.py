@@ -80,6 +80,11 @@ class NodeBuilder:
             if abs(exponent) > self.limits.max_exponent:
                 raise self.error(f"the exponent {exponent} is larger than "
                                  f"{self.limits.max_exponent}", position)
+            inner = max((abs(factor.exp) for factor in (base.args if base.is_Mul else (base,))
+                         if factor.is_Pow and factor.exp.is_Number), default=sp.S.One)
+            if abs(exponent) * inner > self.limits.max_exponent:   # sympy folds (x^a)^b to x^(a*b)
+                raise self.error(f"the combined exponent {abs(exponent) * inner} of nested powers "
+                                 f"is larger than {self.limits.max_exponent}", position)
             if base is sp.S.Zero and exponent.is_negative:
                 raise self.error("division by zero (0 to a negative power)", position)
             n, d = _coefficient_size(base)

@@ -147,6 +147,16 @@ def test_exponent_limit():
     assert "exponent" in error_of("x^6", limits=Limits(max_exponent=5)).message
 
 
+def test_nested_powers_are_bounded_by_their_combined_exponent():
+    # sympy folds (x^99)^99 into x^9801: each literal is under the limit, their product is not
+    for text in ("(x^99)^99", "((x^99)^99)^99", "((m1/2-a/2)^99)^99", "((a*b)^60)^2", "(x^-99)^-99"):
+        error = error_of(text)
+        assert "combined exponent" in error.message and "larger than 100" in error.message, text
+    assert parse("(x^10)^10") == x**100
+    assert parse("(x^50)^2") == x**100
+    assert parse("((a*b)^50)^2") == a**100 * b**100
+
+
 def test_term_limit_counts_nodes_as_they_are_built():
     assert "too large" in error_of("x+" * 2500 + "x").message
     assert parse("a*b + c", limits=Limits(max_terms=5)) == a * b + c
