@@ -3,7 +3,8 @@
 Positive symbols are drawn in [0.5, 2.5], revolute joint angles over a full turn, other
 reals in [-2, 2] (seeded by the exercise id, so a run is reproducible); an answer and its
 key agree when they agree at every point where the key is finite, to a tolerance relative
-to the size of their terms.
+to the size of their terms. An answer whose values or term sizes overflow (not finite)
+never agrees.
 """
 
 from __future__ import annotations
@@ -65,12 +66,13 @@ class Sampler:
 
     def close(self, a, a_mag, k, k_mag) -> bool:
         with np.errstate(all="ignore"):
-            usable = np.isfinite(k)
+            usable = np.isfinite(k) & np.isfinite(k_mag)
             if usable.sum() < max(2, self.count // 2):
                 return bool(np.all(np.isnan(a) == np.isnan(k)))
             scale = np.maximum(np.maximum(np.abs(k_mag), np.abs(a_mag)), 1e-300)
             error = np.abs(a - k)
-            good = np.isfinite(a) & (error <= self.tolerance * scale)
+            # an answer whose numbers overflow (inf terms) would make the tolerance infinite
+            good = np.isfinite(a) & np.isfinite(a_mag) & (error <= self.tolerance * scale)
         return bool(np.all(good[usable]))
 
     def _walk(self, e: sp.Basic, points) -> tuple[np.ndarray, np.ndarray]:

@@ -43,3 +43,14 @@ def test_same_compares_at_every_point_with_a_relative_tolerance():
     assert not sampler.same(m * L, m * L * (1 + sp.Rational(1, 10 ** 6)))
     assert sampler.same(m * L * (1 + sp.Rational(1, 10 ** 12)), m * L)
     assert not sampler.same(sp.exp(sp.exp(sp.exp(100))), m)
+
+
+def test_an_answer_whose_terms_overflow_never_agrees():
+    sampler = Sampler(_key(), count=6)
+    # (L/2 - m/2)**9801: its value is finite (near 0) but the size of its terms is inf,
+    # which must not become an infinite tolerance
+    huge = sp.Pow(L / 2 - m / 2, 9801)
+    assert np.any(np.isinf(sampler.evaluate(huge)[1]))
+    assert sampler.same(huge, m * L * sp.cos(q)) is False
+    assert sampler.same(m * L * sp.cos(q) + huge, m * L * sp.cos(q)) is False
+    assert sampler.same(m * L * sp.cos(q), m * L * sp.cos(q)) is True
