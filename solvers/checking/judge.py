@@ -92,15 +92,21 @@ def confirm_all(answers: Sequence, expected: Sequence, sampler: Sampler, setting
     """Confirm a numeric agreement symbolically (expand, then simplify, on a small budget).
 
     A difference that neither removes and that is numerically above rounding noise is a
-    rounded constant (``0.333333333`` for 1/3): accepted, with a note.
+    rounded constant (``0.333333333`` for 1/3): accepted, with a note. Pairs the budget left
+    unchecked are unconfirmed too (the same note, never a silent symbolic confirmation).
     """
+    pairs = list(zip(answers, expected))
     unconfirmed = []
-    with time_limit(settings.confirm_seconds):
-        for a, k in zip(answers, expected):
+    checked = 0
+    with time_limit(settings.confirm_seconds) as limit:
+        for a, k in pairs:
             difference = sp.expand(a - k)
             # the exact trig zero test first (angle sums, sin² + cos² = 1), simplify last
             if difference != 0 and not vanishes(difference) and sp.simplify(difference) != 0:
                 unconfirmed.append((a, k))
+            checked += 1
+    if limit.expired:
+        unconfirmed += pairs[checked:]
     for a, k in unconfirmed:
         value, _ = sampler.evaluate(a)
         wanted, magnitude = sampler.evaluate(k, cache=True)

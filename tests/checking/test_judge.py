@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+
 import sympy as sp
 
 from robodyn.solvers.checking.judge import as_shape, confirm_all, judge, sampler_for
@@ -43,3 +45,28 @@ def test_the_sampler_of_a_key_is_built_once_per_settings(unit_keys):
     key = unit_keys["u05-e10"]
     assert sampler_for(key, Settings()) is sampler_for(key, Settings())
     assert sampler_for(key, Settings(points=8)).count == 8
+
+
+def test_a_confirmation_that_runs_out_of_time_keeps_its_note(unit_keys, monkeypatch):
+    import robodyn.solvers.checking.judge as judge_module
+    from robodyn.solvers import time_limit as limits
+
+    opened = []
+
+    @contextlib.contextmanager
+    def recorded(seconds):
+        with limits.time_limit(seconds) as limit:
+            opened.append(limit)
+            yield limit
+
+    def out_of_time(expr):   # the budget runs out during the trig zero test
+        raise limits.TimeLimitExceeded(opened[-1])
+
+    monkeypatch.setattr(judge_module, "time_limit", recorded)
+    monkeypatch.setattr(judge_module, "vanishes", out_of_time)
+    key = unit_keys["u05-e10"]
+    t2 = key.symbols["theta2"]
+    notes = confirm_all([t2, sp.Float("0.3333333333") * t2], [t2 + 0, t2 / 3],
+                        sampler_for(key, Settings()), Settings())
+    assert opened[0].expired
+    assert [d.kind for d in notes] == ["within_tolerance"]
