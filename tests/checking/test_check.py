@@ -229,3 +229,11 @@ def test_time_limit_interrupts_a_busy_block_and_nests():
             while True:
                 pass
     assert outer.expired and not inner.expired
+
+
+@pytest.mark.parametrize("item", ["tau.1", "M.1.1", "tau.2"])
+def test_an_answer_whose_numbers_overflow_is_never_correct(keys, item):
+    # each exponent is under the limit of 100, their product 9801 is not
+    result = grade(keys, "u05-e10", item, "((m1/2-m2/2)^99)^99")
+    assert result.verdict == "invalid" and result.score == 0
+    assert "combined exponent 9801" in str(result.diagnoses[0].data)
