@@ -12,7 +12,8 @@ again, each suspect alone in a process first, and one that kills its process alo
 reported. The same
 student id in two files is graded once: the first file in path order (the order the
 files are given, folders sorted) is graded, each later one is an error naming the file
-that was graded. Each file is graded as the stage ``grading <file>`` of the command's
+that was graded. A file (a student of a class CSV) that uses up ``Settings.file_seconds``
+has its remaining answers ``invalid`` and the batch goes on. Each file is graded as the stage ``grading <file>`` of the command's
 time limit, which always passes through.
 """
 
@@ -26,6 +27,7 @@ from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence
 
 from robodyn.solvers.checking.answers import FileError, StudentAnswers, answer_files, failure_reason, read_answers
+from robodyn.solvers.checking import check as checking
 from robodyn.solvers.checking.check import check_student
 from robodyn.solvers.checking.keys import AnswerKey
 from robodyn.solvers.checking.results import CheckReport, Settings, StudentResult
@@ -74,6 +76,7 @@ def _source(task: Task) -> str:
 
 def _run_task(task: Task) -> Outcome:
     """One unit of work: an answer file to read and grade, or one student already read."""
+    started = checking.monotonic()   # the file's budget (Settings.file_seconds) counts reading too
     try:
         if isinstance(task, StudentAnswers):
             students, errors = [task], []
@@ -81,7 +84,7 @@ def _run_task(task: Task) -> Outcome:
             students, errors = read_answers(task)
         results = []
         for student in students:
-            result, item_errors = check_student(student, _worker_keys, _worker_settings)
+            result, item_errors = check_student(student, _worker_keys, _worker_settings, started)
             results.append(result)
             errors += item_errors
         return results, errors

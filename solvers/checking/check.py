@@ -7,11 +7,14 @@ exercise or item, an unreadable, empty or over-budget answer (or a numeric one t
 not finite) is ``invalid``, and
 any other failure while grading becomes that item's ``invalid`` verdict, never the batch's.
 A command's own time limit (``--timeout``) passes through. :func:`check_student` grades
-every answer of one student.
+every answer of one student; once the file's grading has used ``Settings.file_seconds``
+(counted from ``started``), its remaining answers are ``invalid`` without being graded, so
+one file cannot hold up the class (an answer already started keeps its own budget).
 """
 
 from __future__ import annotations
 
+from time import monotonic   # the file budget's clock (batch reads it here too)
 from typing import Mapping
 
 from robodyn.solvers.checking import diagnosis as fb
@@ -81,11 +84,18 @@ def _graded(key: AnswerKey, target: Target, answer: AnswerItem, settings: Settin
 
 
 def check_student(student: StudentAnswers, keys: Mapping[str, AnswerKey],
-                  settings: Settings = Settings()) -> tuple[StudentResult, list[FileError]]:
-    """Grade every answer of a student; unknown exercises and items are also file errors."""
+                  settings: Settings = Settings(),
+                  started: float | None = None) -> tuple[StudentResult, list[FileError]]:
+    """Grade every answer of a student; unknown exercises and items are also file errors.
+
+    ``started`` (:func:`time.monotonic`, default now) is when grading the file began."""
+    deadline = (monotonic() if started is None else started) + settings.file_seconds
     items = []
     errors = []
     for answer in student.items:
+        if monotonic() >= deadline:
+            items.append(_over_file_budget(keys.get(answer.exercise), answer, settings))
+            continue
         result = check_item(keys.get(answer.exercise), answer, settings)
         items.append(result)
         if result.diagnoses and result.diagnoses[0].kind in ("unknown_exercise", "unknown_item"):
@@ -93,3 +103,13 @@ def check_student(student: StudentAnswers, keys: Mapping[str, AnswerKey],
                     else f"exercise {answer.exercise} has no result {answer.item!r}")
             errors.append(FileError(student.source, answer.line, what))
     return StudentResult(student.id, student.name, student.source, tuple(items)), errors
+
+
+def _over_file_budget(key: AnswerKey | None, answer: AnswerItem, settings: Settings) -> ItemResult:
+    """An answer left ungraded because its file used up ``Settings.file_seconds``."""
+    points = 0.0
+    if key is not None and resolve(key, answer.item) is not None:
+        points = key.item_points(answer.item)
+    return ItemResult(answer.exercise, answer.item, answer.answer, "invalid", 0.0, points,
+                      (Diagnosis("file_timeout", data={"seconds": settings.file_seconds}),),
+                      line=answer.line, joints=key.q if key else ())

@@ -3,7 +3,8 @@
 :class:`ItemResult` (a verdict -- ``correct``, ``partial``, ``incorrect``, ``invalid`` --, a
 score and :class:`~robodyn.solvers.checking.diagnosis.Diagnosis` records),
 :class:`StudentResult` (a student's items, summed), :class:`CheckReport` (every student and
-every file error of a batch) and :class:`Settings` (the budgets and tolerances of one answer).
+every file error of a batch) and :class:`Settings` (the budgets and tolerances of one answer,
+and the budget of one answer file).
 
 >>> item = ItemResult("e1", "tau.1", "m*g", "partial", 0.5, 1.0)
 >>> StudentResult("A1", "Ana", "ana.yaml", (item, item)).score
@@ -28,6 +29,8 @@ class Settings:
     answer_seconds: float = 2.0        # parse + judge; beyond it the answer is invalid
     diagnosis_seconds: float = 1.0     # naming the mistake; beyond it the verdict stands alone
     confirm_seconds: float = 0.3       # symbolic confirmation of a numeric agreement
+    file_seconds: float = 60.0         # one answer file (or one student of a class CSV); beyond
+                                       # it the file's remaining answers are invalid
     relative_tolerance: float = 1e-8
     numeric_tolerance: float = 0.005   # answers of numeric.<path> are rounded
     points: int = 6

@@ -95,9 +95,9 @@ def test_each_file_is_graded_as_a_named_stage(tmp_path, keys, monkeypatch):
     seen = []
     real = batch.check_student
 
-    def spy(student, keys, settings):
+    def spy(student, keys, settings, started=None):
         seen.append(current_stage())
-        return real(student, keys, settings)
+        return real(student, keys, settings, started)
 
     monkeypatch.setattr(batch, "check_student", spy)
     check_batch([path], keys, jobs=1)
@@ -115,3 +115,23 @@ def test_workers_do_not_inherit_the_commands_time_limit(tmp_path, keys, monkeypa
     with command_time_limit(600):
         report = check_batch(files, keys, jobs=2)
     assert [e.message for e in report.errors] == ["limits=0 stages=0"] * 2
+
+
+def test_a_file_that_uses_up_its_budget_has_its_other_answers_invalid_and_the_batch_goes_on(
+        tmp_path, keys, monkeypatch):
+    from robodyn.solvers.checking import check
+    from robodyn.solvers.checking.results import Settings
+    slow = tmp_path / "slow.yaml"
+    slow.write_text("student: {id: S1, name: NS1}\nanswers:\n  u05-e10: {M.1.1: 'm1 + m2 + m3', "
+                    "M.2.2: 'm2', M.3.3: 'm3', tau.1: 'x'}\n", encoding="utf-8")
+    good = _answer(tmp_path, "good.yaml", "G1")
+    ticks = iter(range(0, 1000, 10))   # a clock that moves 10 s each time it is read
+    monkeypatch.setattr(check, "monotonic", lambda: next(ticks))
+    report = check_batch([slow, good], keys, jobs=1, settings=Settings(file_seconds=25))
+    first, second = report.students
+    # read at 0 (deadline 25): answers start at 10 and 20; at 30 the rest is past the budget
+    assert [(i.item, i.verdict) for i in first.items][:2] == [("M.1.1", "correct"), ("M.2.2", "incorrect")]
+    assert [(i.verdict, i.score, i.max_score) for i in first.items[2:]] == [("invalid", 0, 1)] * 2
+    assert {i.diagnoses[0].kind for i in first.items[2:]} == {"file_timeout"}
+    assert first.items[2].diagnoses[0].data == {"seconds": 25}
+    assert second.id == "G1" and second.items[0].verdict == "correct"   # its own budget

@@ -237,3 +237,21 @@ def test_an_answer_whose_numbers_overflow_is_never_correct(keys, item):
     result = grade(keys, "u05-e10", item, "((m1/2-m2/2)^99)^99")
     assert result.verdict == "invalid" and result.score == 0
     assert "combined exponent 9801" in str(result.diagnoses[0].data)
+
+
+def test_a_students_answers_past_the_file_budget_are_invalid_with_the_reason(keys, monkeypatch):
+    from robodyn.solvers.checking import check
+    from robodyn.solvers.checking.answers import StudentAnswers
+    from robodyn.solvers.checking.check import check_student
+    ticks = iter(range(100))   # one second each time the budget's clock is read
+    monkeypatch.setattr(check, "monotonic", lambda: next(ticks))
+    items = tuple(AnswerItem("u05-e10", "M.1.1", "m1 + m2 + m3") for _ in range(4)) + (
+        AnswerItem("nope", "x", "1"),)
+    student = StudentAnswers("A1", "Ana", "a.yaml", items)
+    result, errors = check_student(student, keys, Settings(file_seconds=2.5), started=0)
+    # the clock reads 0, 1, 2 before the first three answers (under 2.5 s), then 3
+    assert [i.verdict for i in result.items] == ["correct"] * 3 + ["invalid"] * 2
+    assert [i.diagnoses[0].kind for i in result.items[3:]] == ["file_timeout"] * 2
+    assert [i.max_score for i in result.items[3:]] == [1, 0]   # an unknown exercise is worth 0
+    assert (result.score, result.max_score) == (3, 4) and errors == []
+    assert check_student(student, keys, Settings())[0].score == 4   # 60 s are plenty

@@ -62,3 +62,10 @@ def test_escape_markdown_neutralises_headings_html_math_and_line_breaks():
 
 def test_printable_text_carries_no_terminal_escape_sequences():
     assert printable("Ana\x1b[2J\x07 López\tx") == "Ana\ufffd[2J\ufffd López\tx"
+
+
+def test_an_answer_past_its_files_budget_says_so_in_both_languages():
+    past = Diagnosis("file_timeout", data={"seconds": 60.0})
+    assert describe(past, "en") == "not graded: grading this answer file used up its time (limit 60 s)"
+    assert describe(past, "es") == ("sin calificar: la calificación de este archivo de respuestas "
+                                    "agotó su tiempo (límite de 60 s)")

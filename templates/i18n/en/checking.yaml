@@ -8,6 +8,7 @@ feedback:
   empty: "empty answer"
   parse_error: "the answer cannot be read: <<message>> (position <<position>>, near “<<excerpt>>”)"
   timeout: "the answer took too long to evaluate (limit <<seconds>> s)"
+  file_timeout: "not graded: grading this answer file used up its time (limit <<seconds>> s)"
   shape: "shape: expected <<expected>>, written <<got>>"
   sign: "the sign of the whole expression is wrong"
   factor: "the whole expression has an extra factor <<factor>>"

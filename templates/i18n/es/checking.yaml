@@ -8,6 +8,7 @@ feedback:
   empty: "respuesta vacía"
   parse_error: "no se puede leer la respuesta: <<message>> (posición <<position>>, cerca de «<<excerpt>>»)"
   timeout: "la respuesta tardó demasiado en evaluarse (límite de <<seconds>> s)"
+  file_timeout: "sin calificar: la calificación de este archivo de respuestas agotó su tiempo (límite de <<seconds>> s)"
   shape: "dimensiones: se esperaba <<expected>>, se escribió <<got>>"
   sign: "el signo de toda la expresión está cambiado"
   factor: "sobra un factor <<factor>> en toda la expresión"
