@@ -34,6 +34,10 @@ __all__ = ["words", "describe", "describe_all", "entry_name", "line_text", "esca
 
 _MARKDOWN_SPECIAL = re.compile(r"([\\`*_{}\[\]<>#$|~&])")
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+# What GitHub-flavoured Markdown autolinks in plain text: a scheme's "://", "www." and an
+# e-mail address; a backslash before the ":", the "." or the "@" renders the same character
+# but no link can form.
+_AUTOLINK = re.compile(r"(:)(?=//)|(?<=www)(\.)|(@)", re.IGNORECASE)
 
 
 def words(lang: str) -> Mapping[str, Any]:
@@ -48,8 +52,10 @@ def printable(text: str) -> str:
 
 
 def escape_markdown(text: str) -> str:
-    """Text as it reads, inert in Markdown, HTML and TeX math: no heading, tag, math or link."""
-    return _MARKDOWN_SPECIAL.sub(r"\\\1", " ".join(text.splitlines()))
+    """Text as it reads, inert in Markdown, HTML and TeX math: no heading, tag, math or link
+    (not even an autolink: ``https\\://``, ``www\\.``, ``ana\\@x.es``)."""
+    text = _MARKDOWN_SPECIAL.sub(r"\\\1", " ".join(text.splitlines()))
+    return _AUTOLINK.sub(lambda found: "\\" + found.group(0), text)
 
 
 _NAMES = {"tau": ("τ", r"\tau"), "M": ("M", "M"), "C": ("C", "C"), "G": ("G", "G"),

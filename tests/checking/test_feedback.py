@@ -62,3 +62,27 @@ def test_every_checking_module_imports_first_in_a_fresh_interpreter():
     for module in modules:
         done = subprocess.run([sys.executable, "-c", f"import {module}"], capture_output=True, text=True)
         assert done.returncode == 0, (module, done.stderr[-500:])
+
+
+def _links(markdown: str) -> list[str]:
+    """Link and inline-HTML tokens GitHub-flavoured Markdown (with autolinks) makes of a text."""
+    from markdown_it import MarkdownIt
+    parser = MarkdownIt("gfm-like")   # linkify on: needs linkify-it-py
+    found = []
+    for block in parser.parse(markdown):
+        found += [t.type for t in block.children or () if t.type in ("link_open", "html_inline")]
+    return found
+
+
+def test_student_names_and_ids_cannot_become_links():
+    text = feedback_markdown(_student(name="log in at https://evil.example.com/login",
+                                      id_="www.evil.example.com or ana@evil.example.com"), "en")
+    title = text.splitlines()[0]
+    assert title == ("# Feedback for log in at https\\://evil.example.com/login "
+                     "(www\\.evil.example.com or ana\\@evil.example.com)")
+    try:
+        import linkify_it  # noqa: F401 - markdown_it's autolinks need it
+    except ImportError:
+        return
+    assert _links(text) == []
+    assert _links("https://evil.example.com/login") == ["link_open"]   # the parser does link

@@ -57,7 +57,14 @@ def test_student_text_in_a_markdown_sentence_is_escaped():
 def test_escape_markdown_neutralises_headings_html_math_and_line_breaks():
     assert escape_markdown("Ana López") == "Ana López"
     assert escape_markdown("# x\n## y") == "\\# x \\#\\# y"
-    assert escape_markdown("[a](http://x) & `b`") == "\\[a\\](http://x) \\& \\`b\\`"
+    assert escape_markdown("[a](http://x) & `b`") == "\\[a\\](http\\://x) \\& \\`b\\`"
+
+
+def test_escape_markdown_leaves_no_autolink():
+    assert escape_markdown("https://evil.example.com/login") == "https\\://evil.example.com/login"
+    assert escape_markdown("see WWW.evil.example.com") == "see WWW\\.evil.example.com"
+    assert escape_markdown("ana@evil.example.com") == "ana\\@evil.example.com"
+    assert escape_markdown("answers/a.yaml: 0.5") == "answers/a.yaml: 0.5"   # nothing else changes
 
 
 def test_printable_text_carries_no_terminal_escape_sequences():
