@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import jinja2
 
+from robodyn.solvers.checking.report import score_number
 from robodyn.templates.feedback_text import describe, describe_all, escape_markdown, words
 from robodyn.templates.messages import TEMPLATES, fill
 from robodyn.templates.notation import joint_indices, latex
@@ -26,9 +27,8 @@ __all__ = ["feedback_markdown", "score_text"]
 
 
 def score_text(value: float) -> str:
-    """9.0 -> ``9``, 0.6666666 -> ``0.6667``: scores read like a teacher writes them."""
-    value = round(float(value), 4)
-    return str(int(value) if value.is_integer() else value)
+    """9.0 -> ``9``, 0.6666666 -> ``0.6667``: the gradebook's number (one rounding rule)."""
+    return str(score_number(value))
 
 
 @functools.lru_cache(maxsize=1)

@@ -49,6 +49,11 @@ def test_an_answer_that_cannot_be_printed_in_latex_is_shown_as_written():
 
 def test_scores_read_like_a_teacher_writes_them():
     assert [score_text(v) for v in (9.0, 2 / 3, 0.5, 0)] == ["9", "0.6667", "0.5", "0"]
+    # the documents and the table write the gradebook's number, rounded by the one rule
+    from robodyn.solvers.checking.report import score_number
+    values = (9.0, 2 / 3, 0.5, 0, 1.00004, 0.99996, 12.5, 1e-5)
+    assert [score_text(v) for v in values] == [str(score_number(v)) for v in values]
+    assert [score_text(v) for v in values[4:]] == ["1", "1", "12.5", "0"]
 
 
 def test_every_checking_module_imports_first_in_a_fresh_interpreter():
