@@ -26,7 +26,9 @@ from pathlib import Path
 from typing import Iterable, Mapping
 
 from robodyn.solvers.errors import OutputError
-from robodyn.solvers.output_files import TEMPORARY_SUFFIX, remove_stale_temporaries, temporary_prefix
+from robodyn.solvers.output_files import (
+    TEMPORARY_SUFFIX, check_output_path, remove_stale_temporaries, temporary_prefix,
+)
 
 __all__ = ["check_outputs", "write_folder", "file_stem", "MAX_STEM_BYTES", "HASH_CHARS"]
 
@@ -53,12 +55,11 @@ def check_outputs(gradebook: Path | None, feedback: Path | None, inputs: Iterabl
     """Refuse outputs that would destroy something (see the module docstring)."""
     inputs = [Path(p).resolve() for p in inputs]
     if gradebook is not None:
+        try:
+            check_output_path(gradebook, protect=inputs)   # an input, a folder, a device, a FIFO
+        except OutputError as error:
+            raise OutputError(f"{error}; the gradebook must be a regular file or a new path") from None
         target = Path(gradebook).resolve()
-        if target.exists() and not target.is_file():
-            raise OutputError(f"{gradebook}: the gradebook must be a regular file or a new path "
-                              "(this is a folder, a device or a FIFO)")
-        if any(target == p for p in inputs):
-            raise OutputError(f"refusing to overwrite the input file {gradebook}")
         if feedback is not None and _inside(target, Path(feedback).resolve()):
             raise OutputError(f"{gradebook}: the gradebook cannot be inside the feedback folder "
                               f"{feedback} (it is replaced as a whole)")

@@ -33,6 +33,16 @@ def test_a_fifo_or_folder_is_no_gradebook(tmp_path):
             check_outputs(target, None, [])
 
 
+def test_a_refused_gradebook_says_what_the_path_is(tmp_path):
+    # the one check of output_files, as render's outputs get it: the kind of path is named
+    with pytest.raises(OutputError, match="it is a folder .*regular file or a new path"):
+        check_outputs(tmp_path, None, [])
+    os.mkfifo(tmp_path / "pipe.csv")
+    with pytest.raises(OutputError, match="it is not a regular file"):
+        check_outputs(tmp_path / "pipe.csv", None, [])
+    check_outputs(tmp_path / "new.csv", None, [])   # a new path is fine
+
+
 def test_outputs_never_overlap_and_never_hit_an_input(tmp_path):
     answer = tmp_path / "answers" / "ana.yaml"
     answer.parent.mkdir()
