@@ -100,13 +100,9 @@ def answer_files(paths: Iterable[str | Path]) -> list[Path]:
 
 def _looks_like_answers(path: Path) -> bool:
     """Cheap scan for a top-level ``student:`` key; unreadable files count (to be reported)."""
-    try:
-        with path.open("rb") as stream:
-            raw = stream.read(MAX_ANSWER_BYTES + 1)
-        if len(raw) > MAX_ANSWER_BYTES:
-            return True
-        text = raw.decode("utf-8-sig")
-    except (OSError, UnicodeDecodeError):
+    try:   # the one bounded reader: a FIFO or a device is refused without blocking
+        text = read_bytes(path, MAX_ANSWER_BYTES).decode("utf-8-sig")
+    except (ExerciseError, UnicodeDecodeError):
         return True
     return any(line.startswith("student:") or line.startswith("student :")
                for line in text.splitlines())

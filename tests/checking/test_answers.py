@@ -146,3 +146,24 @@ def test_reading_one_file_is_bounded_in_time(tmp_path, monkeypatch):
     # the reader's alias budget refuses it before the time limit has to: either way, quickly
     assert students == [] and errors[0].file == str(path)
     assert "aliases expand" in errors[0].message or "takes more than 0.05 s" in errors[0].message
+
+
+def test_scanning_a_folder_reads_through_the_one_bounded_reader(tmp_path, monkeypatch):
+    from robodyn.solvers.checking import answers
+    (tmp_path / "ana.yaml").write_text("student: {id: A1}\nanswers: {}\n", encoding="utf-8")
+    (tmp_path / "exercise.yaml").write_text("id: e1\n", encoding="utf-8")
+    (tmp_path / "locked.yaml").write_text("id: e2\n", encoding="utf-8")
+    read = []
+    real = answers.read_bytes
+
+    def reader(path, limit):
+        read.append((Path(path).name, limit))
+        if Path(path).name == "locked.yaml":   # whatever the reader refuses is reported, not skipped
+            raise ExerciseError(None, "cannot be read (Permission denied)", file=str(path))
+        return real(path, limit)
+
+    monkeypatch.setattr(answers, "read_bytes", reader)
+    assert sorted(p.name for p in answer_files([tmp_path])) == ["ana.yaml", "locked.yaml"]
+    assert sorted(read) == [(name, answers.MAX_ANSWER_BYTES)
+                            for name in ("ana.yaml", "exercise.yaml", "locked.yaml")]
+
