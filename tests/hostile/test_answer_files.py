@@ -89,6 +89,20 @@ def test_numbers_that_are_not_finite_make_that_item_invalid(robodyn, run, writte
     assert "finit" in hostile["items"][1]["feedback"]     # "no es un número finito" (a reason)
 
 
+@pytest.mark.parametrize("written", ["((m/2 - a/2)^99)^99", "((m^99)^99)^99"])
+def test_an_answer_whose_numbers_overflow_is_invalid_never_correct(robodyn, run, written):
+    # each exponent is under the limit; sympy folds them into one of 9801 or more
+    (run.answers / "h1.yaml").write_text(
+        f"student: {{id: H1, name: Hostile}}\nanswers:\n  h-box: {{mass: '{written}', "
+        f"inertia_com.1.1: '{written}'}}\n", encoding="utf-8")
+    run(robodyn)
+    run.assert_good_students_graded()
+    assert ["H1", "Hostile", "h-box", "mass", "invalid", "0", "1"] in run.rows
+    assert ["H1", "Hostile", "h-box", "inertia_com.1.1", "invalid", "0", "1"] in run.rows
+    (hostile,) = [s for s in run.data["students"] if s["id"] == "H1"]
+    assert all("9801" in item["feedback"] for item in hostile["items"])   # the reason
+
+
 # --------------------------------------------------------------------------- files that cannot be read
 
 LAUGHS = "".join(f"{x}: &{x} [" + ",".join([f"*{p}"] * 9) + "]\n"
@@ -194,6 +208,18 @@ def test_student_text_cannot_inject_into_the_feedback(robodyn, run):
     assert first.startswith("# ") and "\\# Boss" in first
     assert "<script>" not in document and "\\<script\\>" in document
     assert "$\\input" not in document and "\\$\\\\input\\{/etc/passwd\\}\\$" in document
+
+
+def test_student_text_cannot_become_a_link_in_the_feedback(robodyn, run):
+    (run.answers / "link.yaml").write_text(
+        "student: {id: 'www.evil.example.com', name: 'https://evil.example.com/login'}\n"
+        "answers:\n  h-box: {mass: m}\n", encoding="utf-8")
+    run(robodyn)
+    run.assert_good_students_graded()
+    (document,) = [p.read_text(encoding="utf-8") for p in run.feedback.iterdir()
+                   if p.name not in ("G1.md", "G2.md")]
+    assert "https://" not in document and "www.evil" not in document
+    assert document.splitlines()[0].endswith("https\\://evil.example.com/login (www\\.evil.example.com)")
 
 
 def test_long_and_path_like_ids_give_bounded_files_inside_the_folder(robodyn, run):
