@@ -180,7 +180,8 @@ def check_batch(paths: Iterable[str | Path], keys: Mapping[str, AnswerKey], *, j
             errors += file_errors
         else:
             tasks.append(file)
-    jobs = max(1, jobs or os.cpu_count() or 1)
+    cpus = os.cpu_count() or 1
+    jobs = max(1, min(jobs or cpus, cpus))   # more processes than CPUs only cost memory
     done = 0
 
     def advance() -> None:

@@ -135,3 +135,13 @@ def test_a_file_that_uses_up_its_budget_has_its_other_answers_invalid_and_the_ba
     assert {i.diagnoses[0].kind for i in first.items[2:]} == {"file_timeout"}
     assert first.items[2].diagnoses[0].data == {"seconds": 25}
     assert second.id == "G1" and second.items[0].verdict == "correct"   # its own budget
+
+
+def test_jobs_never_exceed_the_cpus(monkeypatch, tmp_path):
+    files = [_answer(tmp_path, f"s{n}.yaml", f"S{n}") for n in range(3)]
+    seen = []
+    monkeypatch.setattr(batch.os, "cpu_count", lambda: 2)
+    monkeypatch.setattr(batch, "_pooled", lambda tasks, keys, settings, jobs, advance:
+                        seen.append(jobs) or [([], []) for _ in tasks])
+    batch.check_batch(files, {}, jobs=100_000)
+    assert seen == [2]
