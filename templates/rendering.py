@@ -208,14 +208,23 @@ def _html_figure(solution, lang: str) -> dict | None:
 
 
 def _file_figure(solution, lang: str, folder: Path, stem: str, fmt: str,
-                 protect: set[Path]) -> dict | None:
-    """Write the figure next to the document; ``src`` is relative to it."""
+                 protect: set[Path], used: set[str]) -> dict | None:
+    """Write the figure next to the document; ``src`` is relative to it.
+
+    ``used``: the names already written for this document; two ids with one safe name
+    (``cone.a``, ``cone-a``) get ``-2``, ``-3``... so each exercise shows its own figure."""
     suffix = "pdf" if fmt == "tex" else "svg"
     data = figures.figure_pdf(solution) if fmt == "tex" else figures.figure_svg(solution)
     if data is None:
         return None
     safe_id = "".join(ch if ch.isalnum() or ch in "-_" else "-" for ch in str(solution.exercise.id))
-    name = f"{stem}-{safe_id}.{suffix}"
+    base = f"{stem}-{safe_id}"
+    candidate, n = base, 1
+    while f"{candidate}.{suffix}".casefold() in used:   # case-insensitive file systems
+        n += 1
+        candidate = f"{base}-{n}"
+    name = f"{candidate}.{suffix}"
+    used.add(name.casefold())
     write_atomic(folder / name, data, protect=protect)
     caption = _caption(solution, lang)
     return {"src": name, "caption": tex_text(caption) if fmt == "tex" else caption}
@@ -271,7 +280,8 @@ def render_document(solutions, fmt: str, lang: str = "es", *, title: str | None 
         return _document_text(solutions, fmt, lang, title, with_solutions, figure_for)
     out = Path(out)
     if fmt in ("tex", "md"):
-        figure_for = lambda s: _file_figure(s, lang, out.parent, out.stem, fmt, protect)
+        used: set[str] = set()
+        figure_for = lambda s: _file_figure(s, lang, out.parent, out.stem, fmt, protect, used)
     elif fmt == "html":
         figure_for = lambda s: _html_figure(s, lang)
     else:
