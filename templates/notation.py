@@ -27,7 +27,7 @@ from sympy.printing.pretty.pretty import PrettyPrinter as _SympyPrettyPrinter
 from sympy.printing.pretty.pretty_symbology import pretty_symbol
 from sympy.printing.pretty.stringpict import prettyForm
 
-from robodyn.solvers.expressions.greek import GREEK
+from robodyn.solvers.expressions.greek import GREEK, PARSER_NAMES
 from robodyn.solvers.unevaluated import CrossProduct
 
 __all__ = [
@@ -63,8 +63,14 @@ def symbol_parts(name: str) -> tuple[str, str, int]:
     return name[:1], name[1:], dots
 
 
+# A Greek command only where the parser reads it back as the same symbol: it reads
+# ``\vartheta`` as theta and refuses ``\Pi``, so the symbols vartheta and Pi print as their
+# names (``vartheta``, ``Pi``), which it reads back as themselves.
+_PRINTED_GREEK = frozenset(name for name in GREEK if PARSER_NAMES.get(name) == name)
+
+
 def _base_latex(base: str) -> str:
-    return "\\" + base if base in GREEK else base
+    return "\\" + base if base in _PRINTED_GREEK else base
 
 
 def symbol_latex(name: str, *, bold: bool = False) -> str:

@@ -1,7 +1,8 @@
 """The one table of Greek letters: LaTeX command name -> Unicode character.
 
 Used by the expression lexer (``\\theta`` and ``θ`` in formulas), by the LaTeX printer
-(:data:`robodyn.templates.notation.GREEK`: which symbol bases print as ``\\theta``) and by
+(:data:`robodyn.templates.notation.GREEK`: which symbol bases are Greek; of those, the
+ones :data:`PARSER_NAMES` reads as themselves print as ``\\theta``) and by
 the inline-text converters (the TeX whitelist, and ``\\theta`` -> ``θ`` on the terminal).
 
 >>> GREEK_UNICODE["theta"], PARSER_NAMES["vartheta"], UNICODE_NAMES["π"]
@@ -25,8 +26,9 @@ GREEK_UNICODE = MappingProxyType(dict(zip(
 GREEK: tuple[str, ...] = tuple(GREEK_UNICODE)
 
 # The parser reads a variant as its letter (``\varphi`` is the symbol ``phi``), and
-# ``\varrho`` too, which the printer never writes. ``\Pi`` and ``\Upsilon`` are printed
-# but not read: the parser has never accepted them.
+# ``\varrho`` too, which the printer never writes. ``\Pi`` and ``\Upsilon`` are not read:
+# the parser has never accepted them. So the printer writes none of these commands: the
+# symbols vartheta, Pi... print as their names, which read back as the same symbols.
 _VARIANTS = {"varepsilon": "epsilon", "vartheta": "theta", "varphi": "phi", "varrho": "rho"}
 _NOT_READ = frozenset({"Pi", "Upsilon"})
 PARSER_NAMES = MappingProxyType({

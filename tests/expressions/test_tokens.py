@@ -2,12 +2,15 @@
 and the one Greek table every stage shares."""
 
 import pytest
+import sympy as sp
 
 from robodyn.solvers.errors import ExpressionError
 from robodyn.solvers.expressions.greek import GREEK, GREEK_UNICODE, PARSER_NAMES, UNICODE_NAMES
 from robodyn.solvers.expressions.lexer import is_latex, tokenize
 from robodyn.solvers.expressions.tokens import FUNCTION_NAMES, Name
+from robodyn.solvers.expressions.parser import parse_expression
 from robodyn.solvers.expressions.unicode_input import normalize
+from robodyn.templates.notation import latex
 
 
 def kinds(text):
@@ -61,3 +64,25 @@ def test_one_greek_table_serves_lexer_printer_and_terminal():
     for letter, name in UNICODE_NAMES.items():
         assert name in GREEK_UNICODE and letter in GREEK_UNICODE.values()
     assert FUNCTION_NAMES == {"sin", "cos", "tan", "sqrt", "exp"}
+
+
+@pytest.mark.parametrize("suffix", ["", "2", "_dot", "2_ddot"])
+@pytest.mark.parametrize("name", [name for name in GREEK if name != "pi"])
+def test_every_greek_symbol_survives_print_then_parse(name, suffix):
+    # \vartheta would be read as theta and \Pi refused: those symbols print as their names
+    symbol = sp.Symbol(name + suffix)
+    printed = latex(symbol)
+    assert parse_expression(printed, {symbol.name: symbol}) == symbol, printed
+
+
+def test_variants_and_unread_capitals_print_as_their_names():
+    assert latex(sp.Symbol("vartheta")) == "vartheta"
+    assert latex(sp.Symbol("Pi2")) == "Pi_{2}"
+    assert latex(sp.Symbol("varphi_dot")) == r"\dot{varphi}"
+    assert latex(sp.Symbol("theta2")) == r"\theta_{2}" and latex(sp.Symbol("Phi")) == r"\Phi"
+
+
+def test_pi_is_the_constant_both_ways():
+    # the reader keeps the name pi for the constant, so \pi is the constant whatever the table
+    assert latex(sp.pi) == r"\pi"
+    assert parse_expression(r"\pi", {"pi": sp.Symbol("pi")}) == sp.pi
