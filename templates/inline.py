@@ -16,7 +16,7 @@ import html
 import re
 
 from robodyn.solvers.expressions.greek import GREEK_UNICODE
-from robodyn.templates.tex_safety import sanitize_math, tex_escape_text
+from robodyn.templates.tex_safety import math_typesets, sanitize_math, tex_escape_text
 
 __all__ = ["split_math", "sanitize_math", "tex_text", "md_text", "html_text", "plain_text",
            "one_line", "latex_to_unicode"]
@@ -70,11 +70,16 @@ def md_text(text: str, *, trusted: bool = False) -> str:
     return _escaped_outside_math(text, escape)
 
 
+_MTEXT = '<math xmlns="http://www.w3.org/1998/Math/MathML" display="inline"><mtext>%s</mtext></math>'
+
+
 def html_text(text: str, to_mathml, *, trusted: bool = False) -> str:
     """Text for HTML: escaped outside math; math converted by ``to_mathml(latex)``."""
     parts = []
     for is_math, segment in split_math(_CONTROL.sub("", text)):
-        if is_math:
+        if is_math and not trusted and not math_typesets(segment):
+            parts.append(_MTEXT % html.escape(segment))   # math TeX would reject: its text
+        elif is_math:
             parts.append(to_mathml(segment if trusted else sanitize_math(segment)))
         else:
             parts.append(html.escape(segment))

@@ -36,8 +36,8 @@ import re
 
 from robodyn.solvers.expressions.greek import GREEK
 
-__all__ = ["sanitize_math", "tex_escape_text", "ALLOWED_COMMANDS", "ALLOWED_SYMBOLS",
-           "untypeset_character"]
+__all__ = ["sanitize_math", "math_typesets", "tex_escape_text", "ALLOWED_COMMANDS",
+           "ALLOWED_SYMBOLS", "untypeset_character"]
 
 ALLOWED_COMMANDS = frozenset(GREEK) | {
     "dot", "ddot", "mathbf", "mathrm", "mathit", "boldsymbol", "hat", "vec", "bar", "tilde",
@@ -85,11 +85,24 @@ def _next_group(tokens: list[str], index: int, pairs: dict[int, int]) -> int | N
 
 
 def sanitize_math(math: str) -> str:
-    r"""Keep whitelisted commands; show any other command, ``%``, ``#``, ``&`` as text.
+    r"""Keep whitelisted commands; show any other command, ``%``, ``#``, ``&`` as text; math
+    TeX would still reject (``x^2^3``, ``\frac{1}``...) is shown whole as ``\text{...}``.
 
     >>> sanitize_math(r"\theta_2 + \input{/etc/passwd}")
     '\\theta_2 + \\backslash\\mathrm{input}\\{/etc/passwd\\}'
+    >>> sanitize_math(r"x^2^3")
+    '\\text{x\\^{}2\\^{}3}'
     """
+    safe = _sanitized(math)
+    return safe if _typesets(safe) else _as_text(math)
+
+
+def math_typesets(math: str) -> bool:
+    """False when :func:`sanitize_math` shows ``math`` as text (TeX would reject it)."""
+    return _typesets(_sanitized(math))
+
+
+def _sanitized(math: str) -> str:
     tokens = _TOKEN.findall(_CONTROL.sub("", math))
     pairs = _pairs(tokens)
     closers = set(pairs.values())
@@ -134,6 +147,141 @@ def sanitize_math(math: str) -> str:
             out.append(token)
         index += 1
     return "".join(out)
+
+
+# -- math TeX would reject --------------------------------------------------------------------
+# What the whitelist leaves can still be math TeX stops on (x^2^3, x_1_2, \left( alone,
+# \frac{1}, \sqrt, x^ at the end...): one such statement would stop the whole set's PDF.
+# :func:`_typesets` reads the sanitised math the way TeX builds its lists and says whether
+# it is well formed; if not, the formula is shown as text, so it compiles (and still says
+# what the file wrote). It is strict: math it does not know to be fine becomes text.
+_ARGUMENTS = {"frac": 2, "sqrt": 1, "dot": 1, "ddot": 1, "hat": 1, "vec": 1, "bar": 1,
+              "tilde": 1, "mathbf": 1, "mathrm": 1, "mathit": 1, "boldsymbol": 1,
+              "operatorname": 1, "text": 1}
+_DELIMITERS = frozenset(["(", ")", "[", "]", ".", "|", "/", "<", ">", r"\{", r"\}", r"\|",
+                         r"\lbrace", r"\rbrace"])
+_OPERATORS = frozenset(r"\sum \prod \int \iint \iiint \sin \cos \tan \exp \log \ln".split())
+# A script or a command's argument not in braces is one character or one of these: a
+# symbol that is one math character. Others are macros that take their own arguments or
+# look ahead (amsmath's \sum is \DOTSB\sum@\slimits@: x^\sum would split it).
+_SIMPLE_COMMANDS = frozenset(["\\" + name for name in (*GREEK, *(
+    "times cdot pm mp leq geq approx equiv infty partial nabla to in forall exists circ "
+    "prime perp parallel mid ell backslash lbrace rbrace").split())]) | {
+    r"\{", r"\}", r"\|", r"\&", r"\%", r"\#"}
+_NOT_AN_ARGUMENT = frozenset(["}", "]", "^", "_", "'", "&", "#", "$", "~"])
+_MAX_DEPTH = 50                  # TeX allows 255 grouping levels; no formula needs 50
+
+
+class _Rejected(Exception):
+    """Math TeX would stop on."""
+
+
+def _typesets(math: str) -> bool:
+    tokens = [token for token in _TOKEN.findall(math) if not token.isspace()]
+    try:
+        end = _math_list(tokens, 0, (), 0)
+    except _Rejected:
+        return False
+    return end == len(tokens)
+
+
+def _math_list(tokens: list[str], index: int, stop: tuple[str, ...], depth: int) -> int:
+    """Read a math list from ``index`` to the first token in ``stop`` (or the end); return
+    that token's index. Tracks the current atom's scripts: one superscript, one subscript."""
+    if depth > _MAX_DEPTH:
+        raise _Rejected
+    sup = sub = operator = False
+    while index < len(tokens) and tokens[index] not in stop:
+        token = tokens[index]
+        if token in ("^", "_"):
+            if (sup if token == "^" else sub):
+                raise _Rejected                     # double superscript or subscript
+            sup, sub = sup or token == "^", sub or token == "_"
+            index = _argument(tokens, index + 1, depth)
+            continue
+        if token == "'":                           # a prime is a superscript; ^ joins it
+            if sup:
+                raise _Rejected
+            sup = True
+            while index < len(tokens) and tokens[index] == "'":
+                index += 1
+            if index < len(tokens) and tokens[index] == "^":
+                index = _argument(tokens, index + 1, depth)
+            continue
+        if token == r"\limits":
+            if not operator:
+                raise _Rejected                     # limits follow a math operator only
+            index += 1
+            continue
+        index = _atom(tokens, index, depth)
+        sup = sub = False
+        operator = token in _OPERATORS
+    return index
+
+
+def _atom(tokens: list[str], index: int, depth: int) -> int:
+    """Read one atom at ``index`` (a group, \\left...\\right, a command and its arguments)."""
+    token = tokens[index]
+    if token in ("}", r"\right", "&", "#", "$"):
+        raise _Rejected                             # unbalanced, or an alignment
+    if token == "{":
+        return _closed(tokens, index + 1, "}", depth)
+    if token == r"\text":
+        return _skip_group(tokens, index + 1)
+    if token == r"\left":
+        _delimiter(tokens, index + 1)
+        end = _math_list(tokens, index + 2, (r"\right", "}"), depth + 1)
+        if end >= len(tokens) or tokens[end] != r"\right":
+            raise _Rejected
+        _delimiter(tokens, end + 1)
+        return end + 2
+    if token in (r"\big", r"\Big"):
+        _delimiter(tokens, index + 1)
+        return index + 2
+    index += 1
+    if token == r"\sqrt" and index < len(tokens) and tokens[index] == "[":
+        index = _closed(tokens, index + 1, "]", depth)
+    for _ in range(_ARGUMENTS.get(token[1:], 0) if token.startswith("\\") else 0):
+        index = _argument(tokens, index, depth)
+    return index
+
+
+def _argument(tokens: list[str], index: int, depth: int) -> int:
+    if index >= len(tokens) or tokens[index] in _NOT_AN_ARGUMENT or (
+            tokens[index].startswith("\\") and tokens[index] not in _SIMPLE_COMMANDS):
+        raise _Rejected                             # x^ at the end, \frac{1}, \sqrt...
+    return _closed(tokens, index + 1, "}", depth) if tokens[index] == "{" else index + 1
+
+
+def _closed(tokens: list[str], index: int, closer: str, depth: int) -> int:
+    end = _math_list(tokens, index, (closer, "}") if closer != "}" else ("}",), depth + 1)
+    if end >= len(tokens) or tokens[end] != closer:
+        raise _Rejected
+    return end + 1
+
+
+def _skip_group(tokens: list[str], index: int) -> int:
+    """Past the brace group at ``index`` (the sanitiser's ``\\text{...}``, already text)."""
+    if index >= len(tokens) or tokens[index] != "{":
+        raise _Rejected
+    level = 0
+    for at in range(index, len(tokens)):
+        level += {"{": 1, "}": -1}.get(tokens[at], 0)
+        if level == 0:
+            return at + 1
+    raise _Rejected
+
+
+def _delimiter(tokens: list[str], index: int) -> None:
+    if index >= len(tokens) or tokens[index] not in _DELIMITERS:
+        raise _Rejected
+
+
+def _as_text(math: str) -> str:
+    """The whole formula as text: every character printed, none acted on."""
+    text = tex_escape_text(_CONTROL.sub("", math).replace("\n", " ").replace("\r", " "))
+    text = re.sub(r"<(?=[A-Za-z/!?])", "< ", text).replace("](", "] (")
+    return r"\text{" + text + "}"
 
 
 # -- what pdflatex can print ----------------------------------------------------------------
