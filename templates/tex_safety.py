@@ -16,6 +16,9 @@ TeX reads it:
   escaped, so the math cannot close the group it is placed in;
 - ``\text{...}`` holds text: its content is escaped as text, so it cannot hold commands;
 - control characters are dropped;
+- math that would still stop TeX (``x^2^3``, ``x_1_2``, ``\left(`` without ``\right``,
+  ``\frac{1}``, ``\sqrt`` or ``x^`` at the end) is shown whole as escaped ``\text{...}``,
+  so one mistyped formula never stops a document (:func:`math_typesets` says which);
 - for the formats that are read as HTML, ``<`` never starts a tag and ``](`` never ends a
   link (a space in TeX math changes nothing).
 
@@ -240,7 +243,10 @@ def _atom(tokens: list[str], index: int, depth: int) -> int:
         return index + 2
     index += 1
     if token == r"\sqrt" and index < len(tokens) and tokens[index] == "[":
-        index = _closed(tokens, index + 1, "]", depth)
+        close = _optional_end(tokens, index + 1)   # TeX's: the first ] outside braces
+        if _math_list(tokens[:close], index + 1, (), depth + 1) != close:
+            raise _Rejected
+        index = close + 1
     for _ in range(_ARGUMENTS.get(token[1:], 0) if token.startswith("\\") else 0):
         index = _argument(tokens, index, depth)
     return index
@@ -258,6 +264,17 @@ def _closed(tokens: list[str], index: int, closer: str, depth: int) -> int:
     if end >= len(tokens) or tokens[end] != closer:
         raise _Rejected
     return end + 1
+
+
+def _optional_end(tokens: list[str], index: int) -> int:
+    level = 0
+    for at in range(index, len(tokens)):
+        level += {"{": 1, "}": -1}.get(tokens[at], 0)
+        if level < 0:
+            break
+        if level == 0 and tokens[at] == "]":
+            return at
+    raise _Rejected
 
 
 def _skip_group(tokens: list[str], index: int) -> int:

@@ -25,7 +25,7 @@ REJECTED = [
     "x^2^3", "x_1_2", "x^{2}^{3}", r"\left( x", r"x \right)", r"\frac{1}", r"\sqrt", "x^",
     "x_", r"{\left( x } \right)", r"\big x", r"x\limits", "x^2'", r"\sqrt[3",
     r"\left x \right)", r"\hat", r"\mathbf", r"\frac{1}^{2}", r"x^\left( y \right)",
-    "{" * 300 + "x" + "}" * 300,
+    "{" * 300 + "x" + "}" * 300, r"\sqrt[\left( x \right]]{y}",
 ]
 # Already made harmless character by character (escaped), and so compiled as math.
 ESCAPED = ["a & b", r"a \\ b", r"\frac{a}{", "x^}", "{" * 300 + "x", r"\text", r"\dot{}^^"]
@@ -33,7 +33,7 @@ VALID = [
     r"\theta_2", r"x^{2}_{3}", r"\frac{1}{3} m \left(a^{2} + c^{2}\right)", r"\frac12",
     r"\sqrt[3]{x}", r"\sum\limits_{i=1}^{n} x_i", r"x'^2", r"\{1\}", r"\left. x \right|",
     r"\dot{\theta}_{2}^{2} c_{23}", r"\mathbf{I}^{1}", r"{}^{0}R_{1}", r"\int_0^\infty f",
-    r"\text{a}^2", "^2", r"\big( x \big)",
+    r"\text{a}^2", "^2", r"\big( x \big)", r"\sqrt[{]}]{x}",
 ]
 TOKENS = ["x", "2", "^", "_", "'", "{", "}", r"\left(", r"\right)", r"\frac", r"\sqrt", "[",
           "]", "&", r"\\", r"\limits", r"\sum", r"\big", r"\text{a}", r"\hat", " ", "+", "."]
