@@ -120,7 +120,7 @@ def _sanitized(math: str) -> str:
             group = _next_group(tokens, index, pairs)
             if name == "text" and group is not None:
                 content = "".join(tokens[group + 1:pairs[group]])
-                out.append(r"\text{" + tex_escape_text(content.replace("\n", " ")) + "}")
+                out.append(r"\text{" + _inert_markup(tex_escape_text(content.replace("\n", " "))) + "}")
                 index = pairs[group] + 1
                 continue
             if name in ALLOWED_COMMANDS and name != "text":
@@ -297,8 +297,13 @@ def _delimiter(tokens: list[str], index: int) -> None:
 def _as_text(math: str) -> str:
     """The whole formula as text: every character printed, none acted on."""
     text = tex_escape_text(_CONTROL.sub("", math).replace("\n", " ").replace("\r", " "))
-    text = re.sub(r"<(?=[A-Za-z/!?])", "< ", text).replace("](", "] (")
-    return r"\text{" + text + "}"
+    return r"\text{" + _inert_markup(text) + "}"
+
+
+def _inert_markup(text: str) -> str:
+    """Text inside math as HTML and Markdown read it too: ``<`` never opens a tag and
+    ``](`` never closes a link (TeX prints both the same with the space)."""
+    return re.sub(r"<(?=[A-Za-z/!?])", "< ", text).replace("](", "] (")
 
 
 # -- what pdflatex can print ----------------------------------------------------------------

@@ -132,3 +132,11 @@ def test_render_never_replaces_a_device(robodyn, tmp_path):
 def test_a_timeout_no_timer_can_hold_is_a_usage_error(robodyn, value):
     result = robodyn("solve", str(ROBOTS.parent / "unidad05" / "u05-e03.yaml"), "--timeout", value)
     assert_clean_error(result, code=2, says="must be 0 (no limit) or a number of seconds up to")
+
+
+def test_text_inside_math_cannot_carry_a_tag_or_a_link(robodyn, tmp_path):
+    statement = r"a $\text{<img src=x onerror=alert(1)>}$ b $\text{[x](http://evil.example)}$"
+    _exercise(tmp_path, title="Cono", statement=statement, frame="1")
+    result = robodyn("solve", str(tmp_path / "hostile.yaml"), "--format", "md")
+    assert result.returncode == 0, result.stderr
+    assert "<img" not in result.stdout and "](http" not in result.stdout
