@@ -17,6 +17,7 @@ once that process is gone.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import re
 import shutil
@@ -28,7 +29,7 @@ from typing import Iterable
 from robodyn.solvers.errors import OutputError
 
 __all__ = ["write_atomic", "check_output_path", "remove_stale_temporaries", "temporary_prefix",
-           "TEMPORARY_SUFFIX"]
+           "TEMPORARY_SUFFIX", "bounded_name", "MAX_NAME_BYTES"]
 
 _NAME_BUDGET = 120   # characters of the output's name kept in its temporary file's name
 _TEMPORARY = re.compile(r"^\..*\.rd(\d+)-[A-Za-z0-9_]+\.tmp$")
@@ -39,6 +40,25 @@ def temporary_prefix(name: str) -> str:
     """The prefix of this process's temporary files and folders for the output ``name``
     (give it to ``tempfile.mkstemp``/``mkdtemp`` with ``suffix=TEMPORARY_SUFFIX``)."""
     return f".{name[:_NAME_BUDGET]}.rd{os.getpid()}-"
+
+
+MAX_NAME_BYTES = 100   # of a name made from an id; a longer one is cut and given a hash
+_HASH_CHARS = 10
+
+
+def bounded_name(name: str, source: str) -> str:
+    """``name`` (already made of safe characters from the text ``source``, an id) as a file
+    name stem of at most ``MAX_NAME_BYTES`` + 11 bytes: a longer one is cut and given ``-``
+    and 10 hex digits of the SHA-256 of ``source``, so distinct ids keep distinct names.
+
+    >>> bounded_name("S01", "S01"), len(bounded_name("x" * 300, "x" * 300))
+    ('S01', 111)
+    """
+    encoded = name.encode("utf-8")
+    if len(encoded) <= MAX_NAME_BYTES:
+        return name
+    cut = encoded[:MAX_NAME_BYTES].decode("utf-8", errors="ignore")
+    return f"{cut}-{hashlib.sha256(source.encode('utf-8')).hexdigest()[:_HASH_CHARS]}"
 
 
 def check_output_path(path: str | Path, *, protect: Iterable[str | Path] = ()) -> Path:

@@ -23,7 +23,7 @@ from markupsafe import Markup
 
 from robodyn.solvers.errors import OutputError
 from robodyn.templates.notation import latex, unicode_block
-from robodyn.solvers.output_files import write_atomic
+from robodyn.solvers.output_files import bounded_name, write_atomic
 from robodyn.solvers.time_limit import stage
 from robodyn.templates import figures
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks
@@ -217,7 +217,9 @@ def _file_figure(solution, lang: str, folder: Path, stem: str, fmt: str,
     data = figures.figure_pdf(solution) if fmt == "tex" else figures.figure_svg(solution)
     if data is None:
         return None
-    safe_id = "".join(ch if ch.isalnum() or ch in "-_" else "-" for ch in str(solution.exercise.id))
+    exercise_id = str(solution.exercise.id)
+    safe_id = bounded_name("".join(ch if ch.isalnum() or ch in "-_" else "-" for ch in exercise_id),
+                           exercise_id)
     base = f"{stem}-{safe_id}"
     candidate, n = base, 1
     while f"{candidate}.{suffix}".casefold() in used:   # case-insensitive file systems

@@ -17,7 +17,6 @@ student id a bounded, safe file name.
 from __future__ import annotations
 
 import ctypes
-import hashlib
 import os
 import re
 import shutil
@@ -27,24 +26,21 @@ from typing import Iterable, Mapping
 
 from robodyn.solvers.errors import OutputError
 from robodyn.solvers.output_files import (
-    TEMPORARY_SUFFIX, check_output_path, remove_stale_temporaries, temporary_prefix,
+    MAX_NAME_BYTES, TEMPORARY_SUFFIX, bounded_name, check_output_path, remove_stale_temporaries,
+    temporary_prefix,
 )
 
 __all__ = ["check_outputs", "write_folder", "file_stem", "MAX_STEM_BYTES", "HASH_CHARS"]
 
-MAX_STEM_BYTES = 100     # a longer id is cut there and given a hash suffix
-HASH_CHARS = 10          # hex digits of sha256(id) in that suffix
+MAX_STEM_BYTES = MAX_NAME_BYTES   # a longer id is cut there and given a hash suffix
+HASH_CHARS = 10                  # hex digits of sha256(id) in that suffix
 
 
 def file_stem(student_id: str) -> str:
     """A student id as a safe file name stem: no folders, no hidden files, at most
     ``MAX_STEM_BYTES + 1 + HASH_CHARS`` bytes of UTF-8 (cut ids keep a hash of the whole id)."""
     name = re.sub(r"[^\w.-]", "_", student_id).lstrip(".") or "student"
-    encoded = name.encode("utf-8")
-    if len(encoded) <= MAX_STEM_BYTES:
-        return name
-    cut = encoded[:MAX_STEM_BYTES].decode("utf-8", errors="ignore")
-    return f"{cut}-{hashlib.sha256(student_id.encode('utf-8')).hexdigest()[:HASH_CHARS]}"
+    return bounded_name(name, student_id)
 
 
 def _inside(path: Path, folder: Path) -> bool:

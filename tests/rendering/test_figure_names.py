@@ -63,3 +63,17 @@ def test_colliding_ids_get_one_figure_file_each(tmp_path):
     assert figures == ["set-cone-a-2.svg", "set-cone-a.svg"]
     assert (out.parent / "set-cone-a.svg").read_bytes() != (
         out.parent / "set-cone-a-2.svg").read_bytes()
+
+
+def test_a_very_long_id_gives_a_bounded_figure_name(tmp_path):
+    long_id = "cono-" + "x" * 2000
+    path = tmp_path / "long.yaml"
+    path.write_text(f"id: {long_id}\nnumber: 1\nkind: body\ntitle: t\nstatement: s\n"
+                    "body: {shape: cone, dimensions: {radius: R, height: h}, mass: m}\n", encoding="utf-8")
+    out = tmp_path / "out" / "set.md"
+    from robodyn.solvers.exercise.loader import load_exercise
+    from robodyn.solvers.solve import solve
+    from robodyn.templates.rendering import render_document
+    render_document([solve(load_exercise(path))], "md", "es", out=out)
+    (figure,) = [p for p in out.parent.iterdir() if p.suffix == ".svg"]
+    assert len(figure.name.encode()) <= 130 and figure.name in out.read_text(encoding="utf-8")
