@@ -30,7 +30,6 @@ class CheckFormat(str, Enum):
     json = "json"
 
 
-_VERDICT_STYLE = {"correct": "green", "partial": "yellow", "incorrect": "red", "invalid": "magenta"}
 
 
 def register(app: typer.Typer) -> None:
@@ -115,28 +114,6 @@ class _progress:
 
 def _print_table(report, lang: str) -> None:
     from rich.console import Console
-    from rich.markup import escape
-    from rich.table import Table
 
-    from robodyn.templates.feedback import score_text
-    from robodyn.templates.feedback_text import describe_all, printable, words
-
-    prose = words(lang)
-    heading, verdicts = prose["check_table"], prose["verdicts"]
-    table = Table(title=heading["title"], show_lines=False)
-    for column in ("student", "exercise", "item", "verdict", "score", "feedback"):
-        table.add_column(heading[column], overflow="fold", no_wrap=column in ("exercise", "item"))
-    for student in report.students:
-        who = f"{student.id} {student.name}".strip()
-        for n, item in enumerate(student.items):
-            remarks = "; ".join(filter(None, (describe_all(item.diagnoses, lang, "text", item.joints),
-                                              describe_all(item.notes, lang, "text", item.joints))))
-            style = _VERDICT_STYLE[item.verdict]
-            table.add_row(escape(printable(who)) if n == 0 else "", escape(printable(item.exercise)),
-                          escape(printable(item.item)),
-                          f"[{style}]{verdicts[item.verdict]}[/{style}]",
-                          f"{score_text(item.score)}/{score_text(item.max_score)}", escape(printable(remarks)))
-        table.add_row("", "", f"[bold]{heading['total']}[/bold]", "",
-                      f"[bold]{score_text(student.score)}/{score_text(student.max_score)}[/bold]", "",
-                      end_section=True)
-    Console(soft_wrap=False, width=None if sys.stdout.isatty() else 160).print(table)
+    from robodyn.templates.check_report import report_table
+    Console(soft_wrap=False, width=None if sys.stdout.isatty() else 160).print(report_table(report, lang))

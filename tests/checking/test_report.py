@@ -78,3 +78,13 @@ def test_write_feedback_replaces_the_folder_as_a_whole(tmp_path):
     assert sorted(p.name for p in folder.iterdir()) == ["A1.md", "A2.md"] == sorted(p.name for p in written)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["fb"]   # no temporary folder left
     assert (folder / "A1.md").read_text(encoding="utf-8").startswith("# Feedback for Ana (A1)\n")
+
+
+def test_the_terminal_table_words_each_item_and_shows_markup_in_names_as_text():
+    from rich.console import Console
+    from robodyn.templates.check_report import report_table
+    console = Console(record=True, width=200)
+    console.print(report_table(_report(_student("A1", name="[bold]Eve[/bold] [link=http://x]y[/link]")), "en"))
+    text = console.export_text()
+    assert "[bold]Eve[/bold]" in text and "[link=http://x]" in text     # shown, not applied
+    assert "the sign of the whole expression is wrong" in text and "0.6667/1" in text
