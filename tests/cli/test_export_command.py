@@ -14,6 +14,7 @@ from typer.testing import CliRunner
 from oracles.arms import STANFORD as STANFORD_ORACLE
 from oracles.pinocchio_dh import gravity_vector, inverse_dynamics
 from robodyn.cli.export_command import register
+from support.cli_apps import app_with
 
 EXERCISES = Path(__file__).resolve().parents[2] / "exercises"
 STANFORD = EXERCISES / "robots" / "stanford.yaml"
@@ -21,14 +22,7 @@ E10 = EXERCISES / "unidad05" / "u05-e10.yaml"
 
 @pytest.fixture()
 def app() -> typer.Typer:
-    app = typer.Typer()
-    register(app)
-
-    @app.command()
-    def other() -> None:   # a second command keeps typer from collapsing to a single one
-        pass
-
-    return app
+    return app_with(register)
 
 
 def test_python_export_writes_a_module_that_matches_pinocchio(app, tmp_path):

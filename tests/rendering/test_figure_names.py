@@ -8,6 +8,7 @@ import typer
 from typer.testing import CliRunner
 
 from robodyn.cli.render_command import register
+from support.cli_apps import app_with
 
 _BODY = """\
 id: {id}
@@ -26,13 +27,7 @@ want: [center_of_mass, inertia_com, inertia]
 
 
 def _app() -> typer.Typer:
-    app = typer.Typer()
-    register(app)
-
-    @app.command()
-    def other() -> None:   # a second command keeps "render" a named subcommand
-        pass
-    return app
+    return app_with(register)
 
 
 def _write(folder: Path, name: str, **fields) -> None:

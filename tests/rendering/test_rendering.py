@@ -10,6 +10,7 @@ from typer.testing import CliRunner
 
 from support.render_fixtures import concept_solution, prism_solution, prr_solution
 from robodyn.cli.render_command import register
+from support.cli_apps import app_with
 from robodyn.solvers.errors import OutputError
 from robodyn.templates.rendering import render_document, render_solution, write_atomic
 
@@ -107,13 +108,7 @@ def test_write_atomic_refuses_inputs(tmp_path):
 
 # -- the command ------------------------------------------------------------------------
 def _app() -> typer.Typer:
-    app = typer.Typer()
-    register(app)
-
-    @app.command()
-    def other() -> None:   # a second command keeps "render" a named subcommand
-        pass
-    return app
+    return app_with(register)
 
 
 def _copy_exercises(folder: Path, names) -> None:

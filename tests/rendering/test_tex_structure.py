@@ -14,6 +14,7 @@ from hypothesis import given, settings, strategies as st
 from typer.testing import CliRunner
 
 from robodyn.cli.render_command import register
+from support.cli_apps import app_with
 from robodyn.templates.inline import html_text, tex_text
 from robodyn.templates.html_math import inline_mathml
 from robodyn.templates.tex_safety import math_typesets, sanitize_math
@@ -93,13 +94,7 @@ def test_random_structures_compile_with_halt_on_error(tmp_path_factory, formulas
 
 # -- the command -------------------------------------------------------------------------
 def _app() -> typer.Typer:
-    app = typer.Typer()
-    register(app)
-
-    @app.command()
-    def other() -> None:   # a second command keeps "render" a named subcommand
-        pass
-    return app
+    return app_with(register)
 
 
 @pytest.mark.skipif(not (shutil.which("latexmk") or shutil.which("pdflatex"))
