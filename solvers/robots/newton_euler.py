@@ -133,16 +133,20 @@ def _labels(kin: Kinematics, k: int) -> dict:
     return {"i": kin.names[k], "p": "0" if k == 0 else kin.names[k - 1]}
 
 
+def _link_frame(kin: Kinematics, k: int) -> tuple:
+    """(R, Rᵀ, p) of link k's transform T_k^{k-1}: what both outward passes start from."""
+    R = rotation(kin.link_T[k])
+    return R, R.T, translation(kin.link_T[k])
+
+
 def _outward_modified(robot: Robot, kin: Kinematics, rec: _Recorder) -> _Outward:
     """Craig: ω_{i+1} = R ω_i (+ θ̇ z), ω̇_{i+1}, v̇_{i+1} = R (ω̇ × p + ω × (ω × p) + v̇_i)
     (+ 2 ω × ḋ z + d̈ z for a prismatic joint), R = R_{i+1}^i transposed, p = p_{i+1}^i."""
     out = _Outward()
     w, wd, vd = ZERO, ZERO, _vec(-robot.gravity)
     for k, link in enumerate(robot.links):
-        labels, kind = _labels(kin, k), link.joint
-        R = rotation(kin.link_T[k])
-        Rt, P = R.T, translation(kin.link_T[k])
-        q_d, q_dd = link.qd, link.qdd
+        labels, kind, q_d, q_dd = _labels(kin, k), link.joint, link.qd, link.qdd
+        R, Rt, P = _link_frame(kin, k)
         if kind == "revolute":
             w_new = rec(f"ne.outward.omega.{kind}", labels,
                         plus(times(sp.Transpose(R), w), times(q_d, Z)), Rt * w + q_d * Z)
@@ -172,10 +176,8 @@ def _outward_standard(robot: Robot, kin: Kinematics, rec: _Recorder) -> _Outward
     out = _Outward()
     w, wd, vd = ZERO, ZERO, _vec(-robot.gravity)
     for k, link in enumerate(robot.links):
-        labels, kind = _labels(kin, k), link.joint
-        R = rotation(kin.link_T[k])
-        Rt, P = R.T, translation(kin.link_T[k])
-        q_d, q_dd = link.qd, link.qdd
+        labels, kind, q_d, q_dd = _labels(kin, k), link.joint, link.qd, link.qdd
+        R, Rt, P = _link_frame(kin, k)
         pstar = _vec(Rt * P)
         if kind == "revolute":
             w_new = rec(f"ne.std.outward.omega.{kind}", labels,
