@@ -42,6 +42,12 @@ class AnswerKey:
     units: dict[str, str] = field(default_factory=dict)
     variants: dict[str, tuple] = field(default_factory=dict)
     Mdot: Any = None
+    qdd: tuple[sp.Symbol, ...] = ()
+    partial: str = "terms"                  # the exercise's ``partial``: terms | entries | none
+    follow_through: float = 1.0             # fraction of the points for a follow-through answer
+    depends: dict[str, tuple[str, ...]] = field(default_factory=dict)   # result -> results it uses
+    frames: dict[str, tuple] = field(default_factory=dict)   # body frame -> (R_C^F, origin or None, p_C^F or None)
+    steiner_mass: Any = None                # the mass in the Steiner term of a body's frames
 
     def item_points(self, item: str) -> float:
         return float(self.points.get(item, 1))
@@ -52,6 +58,9 @@ def build_key(exercise: Exercise, solution: Solution) -> AnswerKey:
     symbols = dict(exercise.symbols)
     q: tuple = ()
     qd: tuple = ()
+    qdd: tuple = ()
+    frames: dict[str, tuple] = {}
+    steiner_mass = None
     revolute: frozenset = frozenset()
     units: dict[str, str] = {}
     results = _plain(solution.results)
@@ -64,6 +73,7 @@ def build_key(exercise: Exercise, solution: Solution) -> AnswerKey:
             symbols[link.qd.name] = link.qd
             symbols[link.qdd.name] = link.qdd
         q, qd = tuple(link.q for link in links), tuple(link.qd for link in links)
+        qdd = tuple(link.qdd for link in links)
         revolute = frozenset(link.q for link in links if link.joint == "revolute")
         if isinstance(results.get("M"), sp.MatrixBase):
             M = results["M"]
@@ -74,9 +84,13 @@ def build_key(exercise: Exercise, solution: Solution) -> AnswerKey:
     elif isinstance(problem, BodyProblem):
         units = dict(problem.units)
         variants = _inertia_variants(problem, results)
+        frames = {frame.name: (frame.R, frame.origin, frame.p_com) for frame in problem.frames}
+        steiner_mass = problem.body.mass if problem.body.mass is not None else results.get("mass")
     return AnswerKey(id=exercise.id, kind=exercise.kind, symbols=symbols, results=results,
                      numeric=_plain(solution.numeric), points=dict(exercise.points), q=q, qd=qd,
-                     revolute=revolute, units=units, variants=variants, Mdot=mdot)
+                     revolute=revolute, units=units, variants=variants, Mdot=mdot, qdd=qdd,
+                     partial=exercise.grading.partial, follow_through=exercise.grading.follow_through,
+                     depends=dict(exercise.grading.depends), frames=frames, steiner_mass=steiner_mass)
 
 
 def _plain(mapping: Mapping) -> dict:

@@ -1,6 +1,7 @@
 """What checking produces, as plain data: per item, per student, per batch; and its settings.
 
-:class:`ItemResult` (a verdict -- ``correct``, ``partial``, ``incorrect``, ``invalid`` --, a
+:class:`ItemResult` (a verdict -- ``correct``, ``follow_through``, ``partial``, ``incorrect``,
+``invalid`` --, a
 score and :class:`~robodyn.solvers.checking.diagnosis.Diagnosis` records),
 :class:`StudentResult` (a student's items, summed), :class:`CheckReport` (every student and
 every file error of a batch) and :class:`Settings` (the budgets and tolerances of one answer,
@@ -52,6 +53,12 @@ class ItemResult:
     parsed: Any = None                 # the parsed answer (sympy), kept for feedback documents
     line: int | None = None
     joints: tuple = ()
+    # follow-through: the student's own earlier answers (item path, answer as written) that a
+    # ``follow_through`` answer is consistent with
+    consistent_with: tuple[tuple[str, str], ...] = ()
+    # where the student's work first departs from the key: a result path (``center_of_mass.3``,
+    # ``M``), one of this item's dependencies or the item itself; None for a right answer
+    departs: str | None = None
 
 
 @dataclass(frozen=True)

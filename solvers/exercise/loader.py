@@ -24,6 +24,7 @@ from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise import model as m
 from robodyn.solvers.exercise.field_reader import FieldReader
 from robodyn.solvers.exercise.files import find_files
+from robodyn.solvers.exercise.grading_policy import GRADING_KEYS, read_grading
 from robodyn.solvers.exercise.load_body import body_problem
 from robodyn.solvers.exercise.load_robot import robot_problem
 from robodyn.solvers.exercise.yaml_source import read_yaml
@@ -31,7 +32,7 @@ from robodyn.solvers.time_limit import stage
 
 __all__ = ["load_exercise", "is_exercise_file", "exercise_files", "SymbolRoles"]
 
-_TOP_KEYS = ("id", "number", "title", "statement", "kind", "points")
+_TOP_KEYS = ("id", "number", "title", "statement", "kind") + GRADING_KEYS
 _KIND_KEYS = {
     "concept": ("answer", "keywords"),
     "body": ("body", "frames", "want", "values", "units"),
@@ -109,7 +110,7 @@ def _build(r: FieldReader, roles: SymbolRoles, path: Path,
     number = r.integer(("number",)) if "number" in top else None
     title = _text(r, ("title",)) if "title" in top else m.Text(es=exercise_id, en=exercise_id)
     statement = _text(r, ("statement",))
-    points = _points(r) if "points" in top else {}
+    grading = read_grading(r, kind)
     if kind == "concept":
         problem: m.Problem = _concept(r)
     elif kind == "body":
@@ -117,7 +118,8 @@ def _build(r: FieldReader, roles: SymbolRoles, path: Path,
     else:
         problem = robot_problem(r, roles, _want(r, m.ROBOT_WANTS))
     return m.Exercise(id=exercise_id, number=number, title=title, statement=statement, kind=kind,
-                      problem=problem, source=path, points=points, symbols=symbols or {})
+                      problem=problem, source=path, points=grading.points, symbols=symbols or {},
+                      grading=grading)
 
 
 def _text(r: FieldReader, path: tuple) -> m.Text:
@@ -129,19 +131,6 @@ def _text(r: FieldReader, path: tuple) -> m.Text:
         return m.Text(**{lang: r.string(path + (lang,)) for lang in value})
     text = r.string(path)
     return m.Text(es=text, en=text)
-
-
-def _points(r: FieldReader) -> dict[str, float]:
-    value = r.get(("points",))
-    if not isinstance(value, dict):
-        raise r.error(("points",), "expected a mapping item: points", hint="e.g. points: {tau.1: 2}")
-    result = {}
-    for item in value:
-        number = r.number(("points", item))
-        if number < 0:
-            raise r.error(("points", item), "points cannot be negative")
-        result[str(item)] = float(number)
-    return result
 
 
 def _want(r: FieldReader, allowed: tuple[str, ...]) -> tuple[str, ...]:

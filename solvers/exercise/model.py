@@ -16,13 +16,33 @@ import sympy as sp
 __all__ = [
     "Text", "ConceptProblem", "Frame", "Region", "Body", "Quantity", "BodyProblem",
     "Link", "Tool", "Robot", "RobotProblem", "Exercise", "Problem",
-    "SHAPES", "BODY_WANTS", "ROBOT_WANTS", "METHODS",
+    "SHAPES", "BODY_WANTS", "ROBOT_WANTS", "METHODS", "Grading", "PARTIAL_CREDITS",
+    "FOLLOW_THROUGH_RELATIONS",
 ]
 
 SHAPES = ("cuboid", "cylinder", "tube", "cone", "sphere", "rod", "custom")
 BODY_WANTS = ("mass", "center_of_mass", "inertia_com", "inertia")
 ROBOT_WANTS = ("kinematics", "jacobians", "energies", "dynamics", "matrices", "skew_symmetry")
 METHODS = ("newton-euler", "euler-lagrange", "both")
+PARTIAL_CREDITS = ("terms", "entries", "none")
+
+# result -> the results it can be recomputed from (the default follow-through chain of each
+# kind; an exercise's ``depends`` keeps a subset). The formulas are in solvers/checking/follow_through.py.
+FOLLOW_THROUGH_RELATIONS: Mapping[str, Mapping[str, tuple[str, ...]]] = MappingProxyType({
+    "body": MappingProxyType({
+        "inertia_com": ("center_of_mass",),
+        "center_of_mass_in": ("center_of_mass",),
+        "inertia": ("mass", "center_of_mass", "inertia_com"),
+    }),
+    "robot": MappingProxyType({
+        "M": ("kinetic_energy",),
+        "G": ("potential_energy",),
+        "lagrangian": ("kinetic_energy", "potential_energy"),
+        "C": ("M",),
+        "Mdot": ("M",),
+        "tau": ("M", "C", "G"),
+    }),
+})
 
 
 @dataclass(frozen=True)
@@ -179,6 +199,20 @@ Problem = Union[ConceptProblem, BodyProblem, RobotProblem]
 
 
 @dataclass(frozen=True)
+class Grading:
+    """How an exercise's answers are graded (see :mod:`~robodyn.solvers.exercise.grading_policy`)."""
+
+    points: Mapping[str, float] = field(default_factory=dict)
+    partial: Literal["terms", "entries", "none"] = "terms"
+    follow_through: float = 1.0
+    depends: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
+        object.__setattr__(self, "depends", MappingProxyType(dict(self.depends)))
+
+
+@dataclass(frozen=True)
 class Exercise:
     """One exercise file. ``kind`` is ``concept``, ``body`` or ``robot``."""
 
@@ -191,6 +225,7 @@ class Exercise:
     source: Path | None = None
     points: Mapping[str, float] = field(default_factory=dict)
     symbols: Mapping[str, sp.Symbol] = field(default_factory=dict)   # every name in the file
+    grading: Grading = field(default_factory=Grading)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
