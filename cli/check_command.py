@@ -1,10 +1,11 @@
 """``robodyn check``: grade students' answer files against solved exercises.
 
 Thin: read the options, solve the keys once, run the batch, print a table (or JSON),
-write the gradebook and the feedback documents. Exit 0 when the run completed, whatever
-the grades (a file that cannot be graded is reported, the others are graded); 2 for
-unusable arguments (no answers, no key, an unreadable key file, an output that would
-destroy something); 3 when ``--timeout`` runs out.
+write the gradebook and the feedback documents. Exit 0 when every answer file was read and
+every answer could be used, whatever the grades; 1 when some files, lines or answers could
+not be used (each reported as ``file:line``; everything else is graded and written); 2 for
+unusable arguments or keys (no answers, no key, an unreadable key file, an output that
+would destroy something); 3 when ``--timeout`` runs out.
 """
 
 from __future__ import annotations
@@ -39,7 +40,7 @@ def register(app: typer.Typer) -> None:
     @exit_on_error
     def check(
         answers: Annotated[List[Path], typer.Argument(help="Answer files (YAML, one per student, or class CSV) or folders of them.")],
-        key: Annotated[List[Path], typer.Option("--key", "-k", help="Exercise files or folders: the answer key (solved once).")] = [],  # noqa: B006
+        key: Annotated[List[Path], typer.Option("--key", "-k", help="An exercise file or folder (searched recursively): the answer key, solved once. Repeat it for more: --key A --key B.")] = [],  # noqa: B006
         gradebook: Annotated[Optional[Path], typer.Option("--gradebook", help="Write a CSV: student_id, student_name, exercise, item, verdict, score, max_score.")] = None,
         feedback: Annotated[Optional[Path], typer.Option("--feedback", help="Folder for one Markdown feedback document per student (<student_id>.md), replaced as a whole.")] = None,
         format: Annotated[CheckFormat, typer.Option("--format", "-f", help="table: a table on the terminal; json: the JSON contract.")] = CheckFormat.table,
@@ -47,7 +48,11 @@ def register(app: typer.Typer) -> None:
         lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the feedback.")] = Language.es,
         timeout: Timeout = DEFAULT_TIMEOUT,
     ) -> None:
-        """Check students' answers: a verdict per item, feedback naming the mistake, a gradebook."""
+        """Check students' answers: a verdict per item, feedback naming the mistake, a gradebook.
+
+        Exit code 0 when every answer could be used, 1 when some files, lines or answers
+        could not (each named as file:line; the rest is graded), 2 for unusable arguments or
+        keys, 3 when --timeout runs out."""
         from robodyn.solvers.checking import (
             Settings, answer_files, check_batch, check_outputs, key_files, load_keys, write_gradebook,
         )
@@ -83,6 +88,8 @@ def register(app: typer.Typer) -> None:
             _print_table(report, lang.value)
             for error in report.errors:
                 typer.echo(f"error: {printable(str(error))}", err=True)
+        if report.errors:   # something could not be used: said above, the rest is graded
+            raise typer.Exit(1)
 
 
 class _progress:

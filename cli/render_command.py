@@ -15,8 +15,8 @@ from robodyn.solvers.time_limit import command_time_limit, stage
 
 __all__ = ["register", "collect_exercise_files", "protected_inputs"]
 
-_HELP = """Solve exercise files (and every exercise *.yaml in the folders given) and write ONE
-document: title, table of contents, then per exercise "Ejercicio N", its statement and
+_HELP = """Solve exercise files (and every exercise *.yaml in the folders given, searched
+recursively, as check searches folders) and write ONE document: title, table of contents, then per exercise "Ejercicio N", its statement and
 "Solución N" with the worked steps, ordered by exercise number.
 
 md, tex and html go to stdout unless -o is given; with -o the file is written (figures
@@ -28,10 +28,11 @@ file name>.pdf` in the current folder. Answer files (top-level `student`) are sk
 
 
 def collect_exercise_files(paths: list[Path]) -> list[Path]:
-    """The exercise files named or contained (``*.yaml``, not recursive) in ``paths``."""
+    """The exercise files named or contained in ``paths`` (folders searched recursively, as
+    ``check`` searches them; answer files skipped)."""
     from robodyn.solvers.exercise.loader import exercise_files
 
-    files = exercise_files(paths, hint="give exercise files or folders of them")
+    files = exercise_files(paths, recursive=True, hint="give exercise files or folders of them")
     if not files:
         raise OutputError("no exercise files found in " + ", ".join(map(str, paths)))
     return files
@@ -43,7 +44,7 @@ def protected_inputs(paths: list[Path], files: list[Path]) -> list[Path]:
     from robodyn.solvers.exercise.files import find_files
 
     folders = [path for path in paths if path.is_dir()]
-    neighbours = find_files(folders, suffixes=(".yaml", ".yml", ".csv")) if folders else []
+    neighbours = find_files(folders, suffixes=(".yaml", ".yml", ".csv"), recursive=True) if folders else []
     return [*files, *(path for path in paths if not path.is_dir()), *neighbours]
 
 

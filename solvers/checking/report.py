@@ -50,16 +50,18 @@ def neutralised(cell: Any) -> Any:
 
 def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[Path] = ()) -> None:
     """One row per graded item, UTF-8 CSV with a header, written atomically (never over
-    one of ``protect``, the input files, nor over a device, FIFO or folder)."""
+    one of ``protect``, the input files, nor over a device, FIFO or folder). A student
+    none of whose answers could be used still has a row (no exercise, no item, ``invalid``,
+    0 of 0): the gradebook lists everyone with a readable id."""
     check_outputs(Path(path), None, protect)
     buffer = io.StringIO(newline="")
     writer = csv.writer(buffer)
     writer.writerow(GRADEBOOK_COLUMNS)
     for student in report.students:
-        for item in student.items:
-            writer.writerow([neutralised(cell) for cell in (
-                student.id, student.name, item.exercise, item.item, item.verdict,
-                score_number(item.score), score_number(item.max_score))])
+        rows = [(item.exercise, item.item, item.verdict, score_number(item.score),
+                 score_number(item.max_score)) for item in student.items] or [("", "", "invalid", 0, 0)]
+        for row in rows:
+            writer.writerow([neutralised(cell) for cell in (student.id, student.name, *row)])
     write_atomic(path, buffer.getvalue(), protect=protect)
 
 

@@ -40,6 +40,7 @@ from robodyn.solvers.errors import ExerciseError
 __all__ = ["read_yaml", "read_yaml_text", "read_bytes", "Lines", "MAX_FILE_BYTES", "MAX_DEPTH",
            "MAX_NODES", "MAX_ALIASES", "MAX_EXPANDED_NODES"]
 
+Duplicate = tuple  # (key path, first line, later line)
 Lines = dict[tuple, int]
 
 #: largest file read, in bytes (1 MiB; the Puma 560 file, the largest shipped, is ~3 KiB)
@@ -130,10 +131,15 @@ def read_yaml(path: str | Path) -> tuple[Any, Lines]:
 
 
 def read_yaml_text(text: str, name: str = "<input>", *, finite_numbers: bool = True,
-                   limit: int = MAX_FILE_BYTES) -> tuple[Any, Lines]:
+                   limit: int = MAX_FILE_BYTES,
+                   duplicates: list[Duplicate] | None = None) -> tuple[Any, Lines]:
     """Like :func:`read_yaml` for text already in memory. ``finite_numbers=False`` lets
     ``.nan``/``.inf`` through as floats, for a reader that judges each value on its own
-    (an answer file: one such answer is that item's problem, not the whole file's)."""
+    (an answer file: one such answer is that item's problem, not the whole file's).
+
+    With a ``duplicates`` list, a duplicate key is recorded there instead of refused: the
+    first value is kept, two mappings under the same key are merged (their common keys
+    recorded in turn), and each record is ``(key path, first line, later line)``."""
     if len(text) > limit:
         raise _too_large(name, limit)
     if text.startswith("\ufeff"):
@@ -146,6 +152,7 @@ def read_yaml_text(text: str, name: str = "<input>", *, finite_numbers: bool = T
                             file=name, line=line, hint="remove it; only tab and line breaks are allowed")
     loader = _BoundedLoader(text, name)
     loader.finite_numbers = finite_numbers
+    loader.duplicates = duplicates
     try:
         node = loader.get_single_node()
         if node is None:
@@ -179,6 +186,7 @@ class _BoundedLoader(yaml.SafeLoader):
         self.path: list = []
         self.anchor_names: dict[int, str] = {}   # id(node) -> its anchor, for messages
         self.finite_numbers = True
+        self.duplicates: list[Duplicate] | None = None
 
     def compose_node(self, parent, index):  # noqa: D401 - PyYAML's hook
         event = self.peek_event()
@@ -288,9 +296,12 @@ def _construct(loader: yaml.SafeLoader, node: yaml.Node, path: tuple, lines: Lin
                 raise ExerciseError(None, "a mapping key must be a plain value", file=name,
                                     line=key_node.start_mark.line + 1)
             if key in result:
-                raise ExerciseError(_dotted(path + (key,)), "duplicate key", file=name,
-                                    line=key_node.start_mark.line + 1,
-                                    hint="each key may appear once; remove one of them")
+                if loader.duplicates is None:
+                    raise ExerciseError(_dotted(path + (key,)), "duplicate key", file=name,
+                                        line=key_node.start_mark.line + 1,
+                                        hint="each key may appear once; remove one of them")
+                _merge_duplicate(loader, result, key, key_node, value_node, path, lines, name)
+                continue
             lines[path + (key,)] = key_node.start_mark.line + 1
             result[key] = _construct(loader, value_node, path + (key,), lines, name)
         return result
@@ -301,6 +312,31 @@ def _construct(loader: yaml.SafeLoader, node: yaml.Node, path: tuple, lines: Lin
             items.append(_construct(loader, item, path + (index,), lines, name))
         return items
     return _scalar(loader, node, path, name)
+
+
+def _merge_duplicate(loader, result: dict, key, key_node, value_node, path: tuple, lines: Lines,
+                     name: str) -> None:
+    """A repeated key, when duplicates are recorded: keep the first value; merge a mapping
+    into the first mapping, recording the keys both have (recursively)."""
+    later: Lines = {}
+    value = _construct(loader, value_node, path + (key,), later, name)
+    first = result[key]
+    if not (isinstance(first, dict) and isinstance(value, dict)):
+        loader.duplicates.append((path + (key,), lines[path + (key,)], key_node.start_mark.line + 1))
+        return
+    _merge_mappings(loader, first, value, path + (key,), lines, later)
+
+
+def _merge_mappings(loader, first: dict, value: dict, path: tuple, lines: Lines, later: Lines) -> None:
+    for sub, sub_value in value.items():
+        where = path + (sub,)
+        if sub not in first:
+            first[sub] = sub_value
+            lines.update({p: n for p, n in later.items() if p[:len(where)] == where})
+        elif isinstance(first[sub], dict) and isinstance(sub_value, dict):
+            _merge_mappings(loader, first[sub], sub_value, where, lines, later)
+        else:
+            loader.duplicates.append((where, lines[where], later[where]))
 
 
 def _scalar(loader: yaml.SafeLoader, node: yaml.Node, path: tuple, name: str) -> Any:

@@ -42,8 +42,6 @@ def test_a_class_csv_with_a_bom_groups_rows_by_student():
 
 
 @pytest.mark.parametrize("name, line, words", [
-    ("duplicate.yaml", 5, "duplicate key"),
-    ("syntax.yaml", 4, "YAML syntax error"),
     ("latin1.yaml", 1, "not UTF-8"),
     ("missing-column.csv", 1, "missing column student_name"),
 ])
@@ -56,25 +54,84 @@ def test_a_bad_file_is_one_located_error_and_no_students(name, line, words):
     assert words in error.message
 
 
-def test_a_duplicate_csv_row_rejects_that_student_only():
-    students, errors = read_answers(DATA / "bad" / "duplicate-row.csv")
-    assert [s.id for s in students] == ["S31"]
-    (error,) = errors
+def test_an_item_answered_twice_is_invalid_with_both_lines_and_the_rest_is_read():
+    (student,), (error,) = read_answers(DATA / "bad" / "duplicate.yaml")
+    assert student.id == "B01"
+    (item,) = student.items
+    assert (item.item, item.line) == ("tau.1", 4) and "lines 4 and 5" in item.problem
+    assert error.line == 5 and "duplicate key" in error.message and "lines 4 and 5" in error.message
+
+
+def test_a_duplicate_key_keeps_the_other_answers_of_the_file(tmp_path):
+    path = tmp_path / "twice.yaml"
+    path.write_text("student: {id: D1}\nanswers:\n  e1:\n    tau.1: a\n    M.1.1: b\n    tau.1: c\n"
+                    "  e2:\n    G: d\n  e1:\n    M.2.2: e\n    M.1.1: f\n", encoding="utf-8")
+    (student,), errors = read_answers(path)
+    found = {(i.exercise, i.item): (i.answer, i.line, i.problem) for i in student.items}
+    assert found[("e1", "M.2.2")] == ("e", 10, None) and found[("e2", "G")] == ("d", 8, None)
+    assert "lines 4 and 6" in found[("e1", "tau.1")][2] and "lines 5 and 11" in found[("e1", "M.1.1")][2]
+    assert sorted(e.line for e in errors) == [6, 11]
+
+
+def test_a_line_with_a_syntax_error_costs_that_answer_only():
+    (student,), (error,) = read_answers(DATA / "bad" / "syntax.yaml")
+    assert student.id == "B02"
+    broken, kept = student.items
+    assert (broken.item, broken.line, broken.answer) == ("tau.1", 4, "m1: d1_ddot")
+    assert broken.problem_kind == "yaml_syntax" and "mapping values" in broken.problem
+    assert (kept.item, kept.answer, kept.problem) == ("M.1.1", "m1", None)
+    assert error.line == 4 and "YAML syntax error" in error.message
+
+
+@pytest.mark.parametrize("broken", ['    tau.1: "m1*g', "    M.1.1: [[a, b]", "    G: a: b",
+                                    "    tau.2: {x", "    t: 'it''s", '    t: "a\\q"', "\tM: 1"])
+def test_typical_broken_lines_are_mended_one_by_one(tmp_path, broken):
+    path = tmp_path / "broken.yaml"
+    path.write_text("student: {id: A1, name: Ana}\nanswers:\n  e1:\n    mass: m\n" + broken
+                    + "\n    com.1: '0'\n  e2:\n    tau.1: x\n", encoding="utf-8")
+    (student,), errors = read_answers(path)
+    graded = {(i.exercise, i.item): i.answer for i in student.items if i.problem is None}
+    assert graded == {("e1", "mass"): "m", ("e1", "com.1"): "0", ("e2", "tau.1"): "x"}
+    assert [e.line for e in errors] == [5]
+
+
+def test_a_file_without_a_readable_student_id_is_lost_whole(tmp_path):
+    path = tmp_path / "noid.yaml"
+    path.write_text("student: {name: Ana}\nanswers: {e1: {mass: m}}\n", encoding="utf-8")
+    students, (error,) = read_answers(path)
+    assert students == [] and error.line == 1 and "'id'" in error.message
+
+
+def test_a_duplicate_csv_row_makes_that_item_invalid_with_both_lines():
+    students, (error,) = read_answers(DATA / "bad" / "duplicate-row.csv")
+    assert [s.id for s in students] == ["S30", "S31"]
+    (item,) = students[0].items
+    assert item.line == 2 and "lines 2 and 4" in item.problem
     assert error.line == 4 and "duplicate key" in error.message and "line 2" in error.message
+
+
+def test_a_csv_row_with_too_many_fields_costs_that_item_only(tmp_path):
+    path = tmp_path / "class.csv"
+    path.write_text("student_id,student_name,exercise,item,answer\nS1,Ana,e1,tau.1,a,b\n"
+                    "S1,Ana,e1,tau.2,m\n", encoding="utf-8")
+    (student,), (error,) = read_answers(path)
+    assert [(i.item, bool(i.problem)) for i in student.items] == [("tau.1", True), ("tau.2", False)]
+    assert error.line == 2 and "expected 5 fields, found 6" in error.message
 
 
 def test_an_answer_that_is_a_yaml_list_is_flagged_not_guessed(tmp_path):
     path = tmp_path / "list.yaml"
     path.write_text("student: {id: L1}\nanswers:\n  u05-e10: {G: [0, 1, 0]}\n", encoding="utf-8")
-    (student,), errors = read_answers(path)
-    assert errors == [] and student.items[0].problem and student.items[0].answer == ""
+    (student,), (error,) = read_answers(path)
+    assert student.items[0].problem and student.items[0].answer == ""
+    assert error.line == 3 and "an answer is a text" in error.message
 
 
 def test_unknown_top_level_keys_are_errors(tmp_path):
     path = tmp_path / "extra.yaml"
     path.write_text("student: {id: X}\nanswers: {}\ngrade: 10\n", encoding="utf-8")
-    _, (error,) = read_answers(path)
-    assert error.line == 3 and "unknown key" in error.message
+    (student,), (error,) = read_answers(path)
+    assert error.line == 3 and "unknown key" in error.message and student.id == "X"
 
 
 def test_folders_expand_to_answer_files_and_skip_exercise_files():
@@ -118,7 +175,7 @@ def test_infinite_yaml_numbers_are_no_answers(tmp_path):
     path.write_text("student: {id: A1}\nanswers:\n  e1: {numeric.mass: .nan, numeric.x: -.inf, numeric.y: 1.5}\n",
                     encoding="utf-8")
     (student,), errors = read_answers(path)
-    assert errors == []
+    assert [e.line for e in errors] == [3, 3]
     assert [(i.answer, i.problem) for i in student.items] == [
         ("", ".nan is not a finite number"), ("", "-.inf is not a finite number"), ("1.5", None)]
 
@@ -132,7 +189,9 @@ def test_a_huge_csv_cell_is_that_items_problem_and_the_class_is_read(tmp_path):
     assert [s.id for s in students] == ["S1", "S2"]
     assert [(i.item, i.answer, bool(i.problem)) for i in students[0].items] == [("tau.1", "", True),
                                                                                ("tau.2", "m", False)]
-    assert [(e.line, e.message) for e in errors] == [(5, "the student_name cell is longer than 131072 characters")]
+    assert [(e.line, e.message) for e in errors] == [
+        (2, "e1 tau.1: the answer is longer than 131072 characters"),
+        (5, "the student_name cell is longer than 131072 characters; the row is skipped")]
 
 
 def test_reading_one_file_is_bounded_in_time(tmp_path, monkeypatch):

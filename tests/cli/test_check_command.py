@@ -91,13 +91,16 @@ def test_table_gradebook_and_feedback_documents(key_dir, tmp_path):
 
 def test_bad_files_are_reported_with_file_and_line_and_the_rest_goes_on(key_dir):
     result = run(DATA / "bad", DATA / "class" / "S01.yaml", "--key", key_dir, "--format", "json")
-    assert result.exit_code == 0, result.output
+    assert result.exit_code == 1, result.output   # some answers could not be used
     data = json.loads(result.stdout)
     errors = {(Path(e["file"]).name, e["line"]) for e in data["errors"]}
     assert {("duplicate.yaml", 5), ("syntax.yaml", 4), ("latin1.yaml", 1), ("missing-column.csv", 1),
             ("duplicate-row.csv", 4), ("unknown.yaml", 4), ("unknown.yaml", 6)} <= errors
     ids = {s["id"] for s in data["students"]}
-    assert ids == {"S01", "S31", "B04"}
+    # every student with a readable id is graded: a duplicate or a broken line costs that answer
+    assert ids == {"S01", "S30", "S31", "B01", "B02", "B04"}
+    broken = next(s for s in data["students"] if s["id"] == "B02")
+    assert {i["item"]: i["verdict"] for i in broken["items"]} == {"tau.1": "invalid", "M.1.1": "incorrect"}
     lost = next(s for s in data["students"] if s["id"] == "B04")
     verdicts = {i["item"]: i["verdict"] for i in lost["items"]}
     assert verdicts == {"tau.1": "invalid", "tau.9": "invalid", "M.3.3": "correct"}
@@ -106,7 +109,7 @@ def test_bad_files_are_reported_with_file_and_line_and_the_rest_goes_on(key_dir)
 
 def test_table_output_reports_file_errors_on_stderr(key_dir):
     result = run(DATA / "bad" / "duplicate.yaml", "--key", key_dir)
-    assert result.exit_code == 0
+    assert result.exit_code == 1
     assert "duplicate.yaml:5" in result.stderr and "duplicate key" in result.stderr
 
 
@@ -133,7 +136,8 @@ def test_an_unreadable_key_names_its_line(tmp_path):
 
 def test_the_source_document_is_right_except_for_m1_in_exercise_10():
     # The seed's own results, checked against robodyn's solutions of exercises 8, 9, 10:
-    # the source drops m_1 d1_ddot from tau_1 and m_1 from M_11 (so the whole M is partial).
+    # the source drops m_1 d1_ddot from tau_1 and m_1 from M_11 (so the whole M is partial);
+    # its tau_1 is what its own M gives (tau = M q'' + C q' + G): follow-through, full marks.
     result = run(EXERCISES / "source-answers.yaml", "--key", EXERCISES, "--format", "json", "--jobs", "1")
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
@@ -142,11 +146,13 @@ def test_the_source_document_is_right_except_for_m1_in_exercise_10():
     assert source["id"] == "fuente"
     verdicts = {(i["exercise"], i["item"]): i["verdict"] for i in source["items"]}
     wrong = {item: verdict for item, verdict in verdicts.items() if verdict != "correct"}
-    assert wrong == {("u05-e10", "tau.1"): "incorrect", ("u05-e10", "M.1.1"): "incorrect",
+    assert wrong == {("u05-e10", "tau.1"): "follow_through", ("u05-e10", "M.1.1"): "incorrect",
                      ("u05-e10", "M"): "partial"}
     assert len(verdicts) == 15
     feedback = {i["item"]: i["feedback"] for i in source["items"] if i["exercise"] == "u05-e10"}
     assert feedback["tau.1"] == "falta el término m₁ d̈₁"
+    tau1 = next(i for i in source["items"] if i["item"] == "tau.1")
+    assert tau1["score"] == 1
     assert feedback["M.1.1"] == "falta el término m₁"
     assert feedback["M"] == "M_{1,1}: falta el término m₁"
 

@@ -6,6 +6,8 @@ feedback:
   unknown_item: "exercise <<exercise>> has no result <<item>>; results: <<known>>"
   unreadable: "the answer cannot be read: <<message>>"
   empty: "empty answer"
+  duplicate: "answered more than once (lines <<lines>>): neither answer is graded; keep one"
+  yaml_syntax: "this line cannot be read: YAML syntax error (<<message>>); check its quotes, brackets and colons"
   parse_error: "the answer cannot be read: <<message>> (position <<position>>, near “<<excerpt>>”)"
   timeout: "the answer took too long to evaluate (limit <<seconds>> s)"
   file_timeout: "not graded: grading this answer file used up its time (limit <<seconds>> s)"

@@ -6,6 +6,8 @@ feedback:
   unknown_item: "el ejercicio <<exercise>> no tiene el resultado <<item>>; resultados: <<known>>"
   unreadable: "no se puede leer la respuesta: <<message>>"
   empty: "respuesta vacía"
+  duplicate: "respondida más de una vez (líneas <<lines>>): no se califica ninguna; deja una sola"
+  yaml_syntax: "esta línea no se puede leer: error de sintaxis YAML (<<message>>); revisa comillas, corchetes y dos puntos"
   parse_error: "no se puede leer la respuesta: <<message>> (posición <<position>>, cerca de «<<excerpt>>»)"
   timeout: "la respuesta tardó demasiado en evaluarse (límite de <<seconds>> s)"
   file_timeout: "sin calificar: la calificación de este archivo de respuestas agotó su tiempo (límite de <<seconds>> s)"
