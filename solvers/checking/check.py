@@ -14,13 +14,17 @@ one file cannot hold up the class (an answer already started keeps its own budge
 
 from __future__ import annotations
 
+from dataclasses import replace
 from time import monotonic   # the file budget's clock (batch reads it here too)
-from typing import Mapping
+from typing import Any, Mapping
 
 from robodyn.solvers.checking import diagnosis as fb
 from robodyn.solvers.checking.answers import AnswerItem, FileError, StudentAnswers, failure_reason
 from robodyn.solvers.checking.diagnosis import Diagnosis
-from robodyn.solvers.checking.judge import judge
+from robodyn.solvers.checking.follow_through import (
+    StudentWork, departure, follow_through, numeric_follow_through,
+)
+from robodyn.solvers.checking.judge import judge, sampler_for
 from robodyn.solvers.checking.keys import AnswerKey
 from robodyn.solvers.checking.numeric import judge_numeric
 from robodyn.solvers.checking.results import ItemResult, Settings, StudentResult
@@ -34,12 +38,23 @@ __all__ = ["check_item", "check_student"]
 
 def check_item(key: AnswerKey | None, answer: AnswerItem, settings: Settings = Settings()) -> ItemResult:
     """Grade one answer against its key; never raises for anything the student wrote."""
+    return _check_item(key, answer, settings)[0]
+
+
+def _check_item(key: AnswerKey | None, answer: AnswerItem, settings: Settings) -> tuple[ItemResult, Any]:
+    """The item's result and the parsed answer (None when it was not read)."""
+    read: list = [None]
+
     def result(verdict: str, fraction: float, diagnoses=(), notes=(), parsed=None, points=1.0):
+        read[0] = parsed
         kept = parsed if settings.latex_answers else None
         return ItemResult(answer.exercise, answer.item, answer.answer, verdict,
                           round(points * fraction, 6), points, tuple(diagnoses), tuple(notes),
                           kept, answer.line, key.q if key else ())
+    return _judged(key, answer, settings, result), read[0]
 
+
+def _judged(key: AnswerKey | None, answer: AnswerItem, settings: Settings, result) -> ItemResult:
     if key is None:
         return result("invalid", 0, [Diagnosis("unknown_exercise", data={"exercise": answer.exercise})],
                       points=0.0)
@@ -51,7 +66,8 @@ def check_item(key: AnswerKey | None, answer: AnswerItem, settings: Settings = S
             + (", ..." if len(known) > 12 else "")})], points=0.0)
     points = key.item_points(answer.item)
     if answer.problem:
-        return result("invalid", 0, [Diagnosis("unreadable", data={"message": answer.problem})], points=points)
+        data = {"message": answer.problem, "lines": ", ".join(map(str, answer.lines))}
+        return result("invalid", 0, [Diagnosis(answer.problem_kind, data=data)], points=points)
     if not answer.answer.strip():
         return result("invalid", 0, [Diagnosis("empty")], points=points)
     try:
@@ -90,19 +106,76 @@ def check_student(student: StudentAnswers, keys: Mapping[str, AnswerKey],
 
     ``started`` (:func:`time.monotonic`, default now) is when grading the file began."""
     deadline = (monotonic() if started is None else started) + settings.file_seconds
-    items = []
+    graded: list[tuple[ItemResult, Any]] = []
     errors = []
     for answer in student.items:
         if monotonic() >= deadline:
-            items.append(_over_file_budget(keys.get(answer.exercise), answer, settings))
+            graded.append((_over_file_budget(keys.get(answer.exercise), answer, settings), None))
             continue
-        result = check_item(keys.get(answer.exercise), answer, settings)
-        items.append(result)
+        result, parsed = _check_item(keys.get(answer.exercise), answer, settings)
+        graded.append((result, parsed))
         if result.diagnoses and result.diagnoses[0].kind in ("unknown_exercise", "unknown_item"):
             what = (f"unknown exercise {answer.exercise!r}" if result.diagnoses[0].kind == "unknown_exercise"
                     else f"exercise {answer.exercise} has no result {answer.item!r}")
             errors.append(FileError(student.source, answer.line, what))
+    items = _carried_forward(graded, keys, settings, deadline)
     return StudentResult(student.id, student.name, student.source, tuple(items)), errors
+
+
+def _carried_forward(graded: list[tuple[ItemResult, Any]], keys: Mapping[str, AnswerKey],
+                     settings: Settings, deadline: float) -> list[ItemResult]:
+    """Each wrong answer checked against the key recomputed from the student's own earlier
+    answers (follow-through), and every answer that is not right told where the student's
+    work first departs from the key."""
+    works: dict[str, StudentWork] = {}
+    for result, parsed in graded:
+        key = keys.get(result.exercise)
+        if key is None or resolve(key, result.item) is None:
+            continue
+        work = works.setdefault(result.exercise, StudentWork(key))
+        work.lines[result.item] = result.line or 0
+        if result.verdict == "invalid":
+            work.unusable[result.item] = result.answer
+            continue
+        if parsed is not None:
+            work.parsed[result.item] = parsed
+        if result.verdict != "correct":
+            work.wrong[result.item] = result.answer
+    items = []
+    for result, parsed in graded:
+        work = works.get(result.exercise)
+        target = resolve(work.key, result.item) if work is not None else None
+        if target is None or result.verdict == "correct":
+            items.append(result)
+            continue
+        if result.verdict in ("incorrect", "partial") and monotonic() < deadline \
+                and (parsed is not None or target.numeric):
+            result = _followed_through(work, target, result, parsed, settings)
+        items.append(replace(result, departs=departure(work, target)))
+    return items
+
+
+def _followed_through(work: StudentWork, target: Target, result: ItemResult, parsed: Any,
+                      settings: Settings) -> ItemResult:
+    """The result, or its follow-through verdict when the answer is consistent with the
+    student's earlier answers and that earns more than the result's own partial credit."""
+    key = work.key
+    score = round(result.max_score * key.follow_through, 6)
+    if score <= result.score:
+        return result
+    found = None
+    try:
+        with time_limit(settings.diagnosis_seconds):
+            found = (numeric_follow_through(work, target, result.answer, settings) if target.numeric
+                     else follow_through(work, target, parsed, sampler_for(key, settings)))
+    except TimeLimitExceeded as error:
+        if is_running(error):
+            raise
+    except Exception:  # noqa: BLE001 - follow-through is a bonus: its failure leaves the verdict
+        found = None
+    if found is None:
+        return result
+    return replace(result, verdict="follow_through", score=score, consistent_with=found.consistent_with)
 
 
 def _over_file_budget(key: AnswerKey | None, answer: AnswerItem, settings: Settings) -> ItemResult:

@@ -48,6 +48,7 @@ class AnswerKey:
     depends: dict[str, tuple[str, ...]] = field(default_factory=dict)   # result -> results it uses
     frames: dict[str, tuple] = field(default_factory=dict)   # body frame -> (R_C^F, origin or None, p_C^F or None)
     steiner_mass: Any = None                # the mass in the Steiner term of a body's frames
+    values_si: dict = field(default_factory=dict)   # symbol -> its value in SI (numeric follow-through)
 
     def item_points(self, item: str) -> float:
         return float(self.points.get(item, 1))
@@ -61,6 +62,7 @@ def build_key(exercise: Exercise, solution: Solution) -> AnswerKey:
     qdd: tuple = ()
     frames: dict[str, tuple] = {}
     steiner_mass = None
+    values_si: dict = {}
     revolute: frozenset = frozenset()
     units: dict[str, str] = {}
     results = _plain(solution.results)
@@ -75,6 +77,7 @@ def build_key(exercise: Exercise, solution: Solution) -> AnswerKey:
         q, qd = tuple(link.q for link in links), tuple(link.qd for link in links)
         qdd = tuple(link.qdd for link in links)
         revolute = frozenset(link.q for link in links if link.joint == "revolute")
+        values_si = dict(problem.values)
         if isinstance(results.get("M"), sp.MatrixBase):
             M = results["M"]
             mdot = results.get("Mdot")
@@ -86,17 +89,29 @@ def build_key(exercise: Exercise, solution: Solution) -> AnswerKey:
         variants = _inertia_variants(problem, results)
         frames = {frame.name: (frame.R, frame.origin, frame.p_com) for frame in problem.frames}
         steiner_mass = problem.body.mass if problem.body.mass is not None else results.get("mass")
+        values_si = _body_values(problem, results, solution.numeric)
     return AnswerKey(id=exercise.id, kind=exercise.kind, symbols=symbols, results=results,
                      numeric=_plain(solution.numeric), points=dict(exercise.points), q=q, qd=qd,
                      revolute=revolute, units=units, variants=variants, Mdot=mdot, qdd=qdd,
                      partial=exercise.grading.partial, follow_through=exercise.grading.follow_through,
-                     depends=dict(exercise.grading.depends), frames=frames, steiner_mass=steiner_mass)
+                     depends=dict(exercise.grading.depends), frames=frames, steiner_mass=steiner_mass,
+                     values_si=values_si)
 
 
 def _plain(mapping: Mapping) -> dict:
     """Nested mappings as dicts (a MappingProxy does not pickle)."""
     return {key: _plain(value) if isinstance(value, Mapping) else value
             for key, value in mapping.items()}
+
+
+def _body_values(problem: BodyProblem, results: dict, numeric: Mapping) -> dict:
+    """The symbols' SI values; a mass symbol the file does not fix gets the body's mass."""
+    from robodyn.solvers.expressions.units import unit_factor
+    values = {symbol: quantity.si for symbol, quantity in problem.values.items()}
+    mass = problem.body.mass
+    if isinstance(mass, sp.Symbol) and mass not in values and "mass" in numeric:
+        values[mass] = numeric["mass"] * unit_factor("mass", dict(problem.units))
+    return values
 
 
 def _inertia_variants(problem: BodyProblem, results: dict) -> dict[str, tuple]:
