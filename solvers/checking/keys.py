@@ -15,6 +15,7 @@ from typing import Any, Iterable, Mapping
 
 import sympy as sp
 
+from robodyn.solvers.checking.departure import departures
 from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise.model import BodyProblem, Exercise, RobotProblem
 from robodyn.solvers.steps import Solution
@@ -48,6 +49,7 @@ class AnswerKey:
     depends: dict[str, tuple[str, ...]] = field(default_factory=dict)   # result -> results it uses
     frames: dict[str, tuple] = field(default_factory=dict)   # body frame -> (R_C^F, origin or None, p_C^F or None)
     steiner_mass: Any = None                # the mass in the Steiner term of a body's frames
+    departures: dict[str, Any] = field(default_factory=dict)   # result path -> departure.Departure (its step)
 
     def item_points(self, item: str) -> float:
         return float(self.points.get(item, 1))
@@ -90,7 +92,8 @@ def build_key(exercise: Exercise, solution: Solution) -> AnswerKey:
                      numeric=_plain(solution.numeric), points=dict(exercise.points), q=q, qd=qd,
                      revolute=revolute, units=units, variants=variants, Mdot=mdot, qdd=qdd,
                      partial=exercise.grading.partial, follow_through=exercise.grading.follow_through,
-                     depends=dict(exercise.grading.depends), frames=frames, steiner_mass=steiner_mass)
+                     depends=dict(exercise.grading.depends), frames=frames, steiner_mass=steiner_mass,
+                     departures=departures(solution))
 
 
 def _plain(mapping: Mapping) -> dict:
