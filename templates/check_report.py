@@ -1,34 +1,46 @@
 """A check report worded for people: the JSON of ``check --format json`` (with the feedback
-sentences), the terminal table and the feedback folder (one Markdown document per student).
+sentences), the terminal table and the feedback folder (documents per student).
 
 In: a :class:`~robodyn.solvers.checking.results.CheckReport` and a language. Out:
 ``report_to_data`` (the check output contract, docs/answers.md), ``report_table`` (a rich
-table for the terminal; student text shown as text, never markup) and ``write_feedback``
-(``<student_id>.md`` per student, worded by :mod:`robodyn.templates.feedback`; the folder
-is replaced as a whole).
+table for the terminal; student text shown as text, never markup; entries named ``M₁,₁``)
+and ``write_feedback`` (``<student_id>.md``, ``.html`` and/or ``.pdf`` per student, worded
+by :mod:`robodyn.templates.feedback`; the folder is replaced as a whole).
 """
 
 from __future__ import annotations
 
+import tempfile
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any, Callable, Iterable, Mapping
 
 from robodyn.solvers.checking.outputs import check_outputs, write_folder
 from robodyn.solvers.checking.report import feedback_file_names, score_number
 from robodyn.solvers.checking.results import CheckReport, ItemResult
-from robodyn.templates.feedback import feedback_markdown, score_text
-from robodyn.templates.feedback_text import describe_all, printable, words
+from robodyn.templates.feedback import FEEDBACK_FORMATS, feedback_document, score_text
+from robodyn.templates.feedback_text import consistent_sentence, describe_all, printable, words
 
 __all__ = ["report_to_data", "report_table", "write_feedback"]
 
-_VERDICT_STYLE = {"correct": "green", "partial": "yellow", "incorrect": "red", "invalid": "magenta"}
+_VERDICT_STYLE = {"correct": "green", "follow_through": "cyan", "partial": "yellow", "incorrect": "red",
+                  "invalid": "magenta"}
+
+
+def _remarks(item: ItemResult, lang: str, style: str) -> str:
+    """What is wrong, one line: a follow-through answer's earlier answers first."""
+    parts = [consistent_sentence(item.consistent_with, lang, style, joints=item.joints)] \
+        if item.consistent_with else []
+    parts.append(describe_all(item.diagnoses, lang, style, item.joints))
+    return "; ".join(filter(None, parts))
 
 
 def _item_data(item: ItemResult, lang: str) -> dict[str, Any]:
     return {"exercise": item.exercise, "item": item.item, "answer": item.answer,
             "verdict": item.verdict, "score": score_number(item.score), "max_score": score_number(item.max_score),
-            "feedback": describe_all(item.diagnoses, lang, "text", item.joints),
-            "note": describe_all(item.notes, lang, "text", item.joints)}
+            "feedback": _remarks(item, lang, "text"),
+            "note": describe_all(item.notes, lang, "text", item.joints),
+            "consistent_with": [{"item": path, "answer": answer} for path, answer in item.consistent_with],
+            "departs": item.departs}
 
 
 def report_to_data(report: CheckReport, lang: str = "es") -> dict[str, Any]:
@@ -42,13 +54,39 @@ def report_to_data(report: CheckReport, lang: str = "es") -> dict[str, Any]:
     }
 
 
+def _pdf(student, lang: str, keys, reveal: bool) -> bytes:
+    """One student's PDF: the LaTeX source compiled in a private temporary folder."""
+    from robodyn.templates.pdf import compile_pdf
+    with tempfile.TemporaryDirectory(prefix="robodyn-feedback-") as work:
+        source = Path(work) / "feedback.tex"
+        source.write_text(feedback_document(student, "tex", lang, keys=keys, reveal=reveal), encoding="utf-8")
+        return compile_pdf(source).read_bytes()
+
+
 def write_feedback(folder: str | Path, report: CheckReport, lang: str = "es", *,
-                   protect: Iterable[Path] = ()) -> list[Path]:
-    """Replace ``folder`` with one feedback document per student; returns the paths written.
-    Refused (OutputError) when the folder holds or is inside one of ``protect`` (the inputs)."""
-    check_outputs(None, Path(folder), protect)
-    documents = {name: feedback_markdown(student, lang)
-                 for name, student in zip(feedback_file_names(report), report.students)}
+                   protect: Iterable[Path] = (), formats: Iterable[str] = ("md",),
+                   keys: Mapping | None = None, reveal: bool = False,
+                   progress: Callable[[int, int], None] | None = None) -> list[Path]:
+    """Replace ``folder`` with the feedback documents of every student, one per format
+    (``md``, ``html``, ``pdf``); returns the paths written. ``keys`` name the step where a
+    wrong answer departs from the key, ``reveal`` shows the key's value there; ``progress``
+    is called with (done, total) as PDFs are compiled. Refused (OutputError) when the folder
+    holds or is inside one of ``protect`` (the inputs)."""
+    formats = [fmt for fmt in FEEDBACK_FORMATS if fmt in set(formats)]
+    check_outputs(None, Path(folder), protect, feedback_suffixes=[f".{fmt}" for fmt in formats])
+    documents: dict[str, str | bytes] = {}
+    for fmt in formats:
+        names = feedback_file_names(report, f".{fmt}")
+        if fmt != "pdf":
+            documents.update({name: feedback_document(student, fmt, lang, keys=keys, reveal=reveal)
+                              for name, student in zip(names, report.students)})
+            continue
+        from robodyn.solvers.time_limit import stage
+        with stage("compiling the feedback PDFs"):
+            for done, (name, student) in enumerate(zip(names, report.students), 1):
+                documents[name] = _pdf(student, lang, keys, reveal)
+                if progress is not None:
+                    progress(done, len(names))
     return write_folder(folder, documents)
 
 
@@ -65,8 +103,8 @@ def report_table(report: CheckReport, lang: str = "es"):
     for student in report.students:
         who = f"{student.id} {student.name}".strip()
         for n, item in enumerate(student.items):
-            remarks = "; ".join(filter(None, (describe_all(item.diagnoses, lang, "text", item.joints),
-                                              describe_all(item.notes, lang, "text", item.joints))))
+            remarks = "; ".join(filter(None, (_remarks(item, lang, "unicode"),
+                                              describe_all(item.notes, lang, "unicode", item.joints))))
             style = _VERDICT_STYLE[item.verdict]
             table.add_row(escape(printable(who)) if n == 0 else "", escape(printable(item.exercise)),
                           escape(printable(item.item)),

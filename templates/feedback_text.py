@@ -30,7 +30,8 @@ from robodyn.templates.notation import _factor_rank, _trig_subscript, joint_indi
 if TYPE_CHECKING:  # only read here (and the checking package imports this module)
     from robodyn.solvers.checking.diagnosis import Diagnosis
 
-__all__ = ["words", "describe", "describe_all", "entry_name", "line_text", "escape_markdown", "printable"]
+__all__ = ["words", "describe", "describe_all", "entry_name", "result_name", "consistent_sentence",
+           "line_text", "escape_markdown", "printable"]
 
 _MARKDOWN_SPECIAL = re.compile(r"([\\`*_{}\[\]<>#$|~&])")
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
@@ -63,38 +64,112 @@ _NAMES = {"tau": ("τ", r"\tau"), "M": ("M", "M"), "C": ("C", "C"), "G": ("G", "
 
 
 def entry_name(result: str, entry: tuple[int, ...], style: str = "text") -> str:
-    """``M`` (1, 1) -> ``M_{1,1}``; ``inertia.1`` (1, 2) -> ``I^1_{1,2}``; ``tau`` (1,) -> ``τ_1``."""
+    """``M`` (1, 1) -> ``M_{1,1}``; ``inertia.1`` (1, 2) -> ``I^1_{1,2}``; ``tau`` (1,) -> ``τ_1``.
+    ``style``: ``text`` (JSON), ``unicode`` (the terminal: ``M₁,₁``, ``G₂``, ``I¹₁,₂``, ``z_C``)
+    or ``latex``."""
     root = result.removeprefix("numeric.")
     text, tex = _NAMES.get(root, (root, root))
     if root.startswith("inertia."):
         frame = root.split(".", 1)[1]
         text, tex = f"I^{frame}", rf"\mathbf{{I}}^{{{frame}}}"
     index = ",".join(str(i) for i in entry)
+    if style == "unicode":
+        if root == "center_of_mass" and len(entry) == 1 and 1 <= entry[0] <= 3:
+            return f"{'xyz'[entry[0] - 1]}_C"
+        from robodyn.templates.inline import latex_to_unicode
+        shown = latex_to_unicode(tex) if root in _NAMES or root.startswith("inertia.") else text
+        return shown + ",".join(str(i).translate(_SUBSCRIPT) for i in entry)
     return f"{text}_{{{index}}}" if style == "text" else f"{tex}_{{{index}}}"
 
 
-def _format(value: Any, style: str, joints: Mapping) -> str:
-    if isinstance(value, sp.Rational) and not value.is_Integer and _decimal(value):
-        return _decimal(value) if style == "text" else f"${_decimal(value)}$"
-    if isinstance(value, (sp.Basic, sp.MatrixBase)):
-        return line_text(value, joints) if style == "text" else f"${latex(value, joints=joints)}$"
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    return str(value) if style == "text" else escape_markdown(str(value))
+# Results with one value per frame or link: their path's second part is part of the name.
+_FRAMED = frozenset({"inertia", "center_of_mass_in", "T", "T0", "com0", "Jv", "Jw", "Jw_link"})
+_WHOLE = {"mass": ("m", "m"), "tau": ("τ", r"\boldsymbol{\tau}"), "kinetic_energy": ("K", "K"),
+          "potential_energy": ("U", "U")}
 
 
-def describe(diagnosis: Diagnosis, lang: str = "es", style: str = "text", joints: Sequence = ()) -> str:
-    """The sentence of one diagnosis; ``style`` is ``text`` (terminal, JSON) or ``latex``
-    (Markdown with math; plain strings, which may come from the student, are escaped)."""
+def result_name(path: str, style: str = "text") -> str | None:
+    """The textbook name of an item path (``center_of_mass.3`` -> ``z_C``, ``M.1.1`` ->
+    ``M₁,₁`` in ``unicode``, ``tau`` -> ``\boldsymbol{\tau}`` in ``latex``); None for a
+    path without one (shown as the path)."""
+    parts = path.removeprefix("numeric.").split(".")
+    count = 2 if parts[0] in _FRAMED and len(parts) > 1 else 1
+    base, entry = ".".join(parts[:count]), parts[count:]
+    known = base in _NAMES or base in _WHOLE or base.startswith("inertia.")
+    if not known or len(entry) > 2 or not all(p.isdigit() for p in entry):
+        return None
+    if entry:
+        indices = tuple(int(p) for p in entry)
+        if base == "center_of_mass" and len(indices) == 1 and 1 <= indices[0] <= 3:
+            return f"{'xyz'[indices[0] - 1]}_C"
+        return entry_name(base, indices, style)
+    if base in _WHOLE:
+        text, tex = _WHOLE[base]
+    elif base.startswith("inertia."):
+        frame = base.split(".", 1)[1]
+        text, tex = f"I^{frame}", rf"\mathbf{{I}}^{{{frame}}}"
+    else:
+        text, tex = _NAMES[base]
+    if style == "latex":
+        return tex
+    if style == "unicode":
+        from robodyn.templates.inline import latex_to_unicode
+        return latex_to_unicode(tex)
+    return text
+
+
+def consistent_sentence(pairs: Sequence[tuple[str, str]], lang: str = "es", style: str = "text",
+                        parsed: Mapping[str, Any] | None = None, joints: Sequence = (),
+                        escape=None) -> str:
+    """"consistent with your z_C = h/3": a follow-through answer's earlier answers, each as
+    its name and the student's answer in notation (``parsed``: item path -> the parsed
+    answer, when it was kept; otherwise the answer as written, escaped by ``escape``)."""
     sentences = words(lang)["feedback"]
     indices = joint_indices(joints)
-    values = {name: _format(value, style, indices) for name, value in diagnosis.data.items()}
+    escape = escape or (escape_markdown if style == "latex" else printable)
+    shown = []
+    for path, written in pairs:
+        value = (parsed or {}).get(path)
+        name = result_name(path, "latex" if style == "latex" else "unicode")
+        if style == "latex" and name and value is not None:   # one formula: $z_C = \frac{h}{3}$
+            left, right = f"${name}", f"{latex(value, joints=indices)}$"
+        elif style == "latex":
+            left = f"${name}$" if name else escape(path)
+            right = f"${latex(value, joints=indices)}$" if value is not None else escape(written)
+        else:
+            left = name or printable(path)
+            right = line_text(value, indices) if value is not None else printable(" ".join(written.split()))
+        shown.append(fill(sentences["consistent_pair"], {"name": left, "answer": right}))
+    listed = shown[0] if len(shown) == 1 else fill(sentences["consistent_last"], {
+        "first": sentences["consistent_join"].join(shown[:-1]), "last": shown[-1]})
+    return fill(sentences["consistent_with"], {"answers": listed})
+
+
+def _format(value: Any, style: str, joints: Mapping, escape=escape_markdown) -> str:
+    plain = style != "latex"
+    if isinstance(value, sp.Rational) and not value.is_Integer and _decimal(value):
+        return _decimal(value) if plain else f"${_decimal(value)}$"
+    if isinstance(value, (sp.Basic, sp.MatrixBase)):
+        return line_text(value, joints) if plain else f"${latex(value, joints=joints)}$"
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return str(value) if plain else escape(str(value))
+
+
+def describe(diagnosis: Diagnosis, lang: str = "es", style: str = "text", joints: Sequence = (),
+             escape=escape_markdown) -> str:
+    """The sentence of one diagnosis; ``style`` is ``text`` (JSON), ``unicode`` (the terminal:
+    entries named ``M₁,₁``) or ``latex`` (documents with ``$...$`` math; plain strings, which
+    may come from the student, are escaped by ``escape``, Markdown's by default)."""
+    sentences = words(lang)["feedback"]
+    indices = joint_indices(joints)
+    values = {name: _format(value, style, indices, escape) for name, value in diagnosis.data.items()}
     if diagnosis.terms:
-        values["term"] = _format(diagnosis.terms[0], style, indices)
+        values["term"] = _format(diagnosis.terms[0], style, indices, escape)
     text = fill(sentences[diagnosis.kind], values)
     if diagnosis.entry:
         name = entry_name(diagnosis.data.get("result", ""), diagnosis.entry, style)
-        name = name if style == "text" else f"${name}$"
+        name = name if style != "latex" else f"${name}$"
         text = fill(sentences["entry"], {"name": name, "text": text})
     return text
 

@@ -2,9 +2,10 @@
 inside one another; the feedback folder is replaced as a whole.
 
 :func:`check_outputs` refuses (:class:`~robodyn.solvers.errors.OutputError`, before any
-grading) a gradebook that is a device, FIFO or folder, a gradebook inside the feedback
-folder, an output that is an input of the run or a folder holding one, and an existing
-feedback folder with anything but feedback documents (``*.md``) in it.
+grading) a gradebook or class report that is a device, FIFO or folder, either inside the
+feedback folder or both one path, an output that is an input of the run or a folder holding
+one, and an existing feedback folder with anything but feedback documents of the formats
+written (``*.md``, ``*.html``, ``*.pdf``) in it.
 :func:`write_folder` writes a folder's files into a temporary folder beside it and swaps it
 in (an atomic exchange where the system has one), so a kill leaves the old folder or the
 new one, and no temporary folder survives a normal or failed run. :func:`file_stem` makes a
@@ -47,9 +48,23 @@ def _inside(path: Path, folder: Path) -> bool:
     return path == folder or folder in path.parents
 
 
-def check_outputs(gradebook: Path | None, feedback: Path | None, inputs: Iterable[Path]) -> None:
-    """Refuse outputs that would destroy something (see the module docstring)."""
+def check_outputs(gradebook: Path | None, feedback: Path | None, inputs: Iterable[Path], *,
+                  feedback_suffixes: Iterable[str] = (".md",), class_report: Path | None = None) -> None:
+    """Refuse outputs that would destroy something (see the module docstring);
+    ``feedback_suffixes``: the documents the feedback folder will hold."""
     inputs = [Path(p).resolve() for p in inputs]
+    suffixes = tuple(feedback_suffixes)
+    if class_report is not None:
+        try:
+            check_output_path(class_report, protect=inputs)
+        except OutputError as error:
+            raise OutputError(f"{error}; the class report must be a regular file or a new path") from None
+        target = Path(class_report).resolve()
+        if feedback is not None and _inside(target, Path(feedback).resolve()):
+            raise OutputError(f"{class_report}: the class report cannot be inside the feedback folder "
+                              f"{feedback} (it is replaced as a whole)")
+        if gradebook is not None and Path(gradebook).resolve() == target:
+            raise OutputError(f"{class_report}: the class report and the gradebook are one path")
     if gradebook is not None:
         try:
             check_output_path(gradebook, protect=inputs)   # an input, a folder, a device, a FIFO
@@ -68,7 +83,7 @@ def check_outputs(gradebook: Path | None, feedback: Path | None, inputs: Iterabl
             raise OutputError(f"{feedback}: the feedback output is a folder; this path is not one")
         if folder.is_dir():
             others = [p.name for p in folder.iterdir()
-                      if p.suffix != ".md" or p.is_symlink() or not p.is_file()]
+                      if p.suffix not in suffixes or p.is_symlink() or not p.is_file()]
             if others:
                 raise OutputError(f"{feedback}: the feedback folder is replaced as a whole, and it "
                                   f"holds {others[0]!r}, which is no feedback document; give a new "
@@ -86,8 +101,8 @@ def _exchange(a: Path, b: Path) -> bool:
     return renameat2(at_fdcwd, os.fsencode(a), at_fdcwd, os.fsencode(b), rename_exchange) == 0
 
 
-def write_folder(folder: str | Path, files: Mapping[str, str]) -> list[Path]:
-    """Replace ``folder`` by a folder holding exactly ``files`` (name -> text)."""
+def write_folder(folder: str | Path, files: Mapping[str, str | bytes]) -> list[Path]:
+    """Replace ``folder`` by a folder holding exactly ``files`` (name -> text or bytes)."""
     folder = Path(folder)
     try:
         folder.parent.mkdir(parents=True, exist_ok=True)
@@ -101,7 +116,10 @@ def write_folder(folder: str | Path, files: Mapping[str, str]) -> list[Path]:
         os.umask(umask)
         os.chmod(temporary, 0o777 & ~umask)
         for name, text in files.items():
-            (temporary / name).write_text(text, encoding="utf-8")
+            if isinstance(text, bytes):
+                (temporary / name).write_bytes(text)
+            else:
+                (temporary / name).write_text(text, encoding="utf-8")
         if folder.is_dir() and not folder.is_symlink():
             if not _exchange(temporary, folder):
                 old = Path(tempfile.mkdtemp(dir=folder.parent, prefix=temporary_prefix(folder.name),

@@ -63,9 +63,9 @@ def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[
     write_atomic(path, buffer.getvalue(), protect=protect)
 
 
-def feedback_file_names(report: CheckReport) -> list[str]:
-    """``<stem>.md`` per student, in order: bounded safe stems, ``-2``, ``-3``... when two
-    ids give the same stem."""
+def feedback_file_names(report: CheckReport, suffix: str = ".md") -> list[str]:
+    """``<stem><suffix>`` (``.md``, ``.html``, ``.pdf``) per student, in order: bounded safe
+    stems, ``-2``, ``-3``... when two ids give the same stem (the same stem in every format)."""
     names: list[str] = []
     used: set[str] = set()
     for student in report.students:
@@ -75,5 +75,5 @@ def feedback_file_names(report: CheckReport) -> list[str]:
             n += 1
             candidate = f"{stem}-{n}"
         used.add(candidate)
-        names.append(f"{candidate}.md")
+        names.append(f"{candidate}{suffix}")
     return names

@@ -19,11 +19,11 @@ def _student(name="Ana", id_="A1", answer="m1", parsed=None):
     return StudentResult(id_, name, "answers/a.yaml", items)
 
 
-def test_the_document_reads_like_before():
+def test_the_document_reads_like_before_with_the_answer_as_written():
     assert feedback_markdown(_student(parsed=m1 + 1), "en") == (
         "# Feedback for Ana (A1)\n\nAnswer file: answers/a.yaml\n\n**Score: 1 out of 4**\n\n"
         "## Exercise e1\n\n### `M.1.1` — incorrect (0 / 1)\n\nAnswer:\n\n$$m_{1} + 1$$\n\n"
-        "- the term $m_{1}$ is missing\n\n### `G` — correct (1 / 1)\n\nAnswer:\n\n`[0]`\n\n"
+        "As written: `m1`\n\n- the term $m_{1}$ is missing\n\n### `G` — correct (1 / 1)\n\nAnswer:\n\n`[0]`\n\n"
         "*Note: agrees within the numeric tolerance, but not exactly (rounded constants?)*\n\n"
         "## Exercise e2\n\n### `mass` — invalid (0 / 2)\n\nAnswer:\n\n—\n\n- empty answer\n")
 
