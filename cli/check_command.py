@@ -41,7 +41,10 @@ def register(app: typer.Typer) -> None:
         answers: Annotated[List[Path], typer.Argument(help="Answer files (YAML, one per student, or class CSV) or folders of them.")],
         key: Annotated[List[Path], typer.Option("--key", "-k", help="Exercise files or folders: the answer key (solved once).")] = [],  # noqa: B006
         gradebook: Annotated[Optional[Path], typer.Option("--gradebook", help="Write a CSV: student_id, student_name, exercise, item, verdict, score, max_score.")] = None,
-        feedback: Annotated[Optional[Path], typer.Option("--feedback", help="Folder for one Markdown feedback document per student (<student_id>.md), replaced as a whole.")] = None,
+        feedback: Annotated[Optional[Path], typer.Option("--feedback", help="Folder for the feedback documents of each student (<student_id>.md, .html, .pdf), replaced as a whole.")] = None,
+        feedback_format: Annotated[List[str], typer.Option("--feedback-format", help="Formats of the feedback documents: md, html, pdf (repeat the option or give a comma list; default md).")] = [],  # noqa: B006
+        reveal: Annotated[bool, typer.Option("--reveal", help="Show the key's value at the step where a wrong answer departs (default: the step is named, the value is not shown).")] = False,
+        class_report: Annotated[Optional[Path], typer.Option("--class-report", help="Write one HTML page with each item's verdict counts and the class's common mistakes.")] = None,
         format: Annotated[CheckFormat, typer.Option("--format", "-f", help="table: a table on the terminal; json: the JSON contract.")] = CheckFormat.table,
         jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", min=1, help="Processes checking files at once (default: the number of CPUs).")] = None,
         lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the feedback.")] = Language.es,
@@ -52,6 +55,7 @@ def register(app: typer.Typer) -> None:
             Settings, answer_files, check_batch, check_outputs, key_files, load_keys, write_gradebook,
         )
         from robodyn.templates.check_report import report_to_data, write_feedback
+        from robodyn.templates.feedback import FEEDBACK_FORMATS
         from robodyn.solvers.time_limit import command_time_limit, stage
         from robodyn.templates.feedback_text import printable
 
@@ -64,7 +68,9 @@ def register(app: typer.Typer) -> None:
                 raise ExerciseError(None, "no answer files found in " + ", ".join(map(str, answers)),
                                     hint="answer files are .yaml with 'student:' or .csv")
             inputs = [*files, *key_files(key)]
-            check_outputs(gradebook, feedback, inputs)
+            formats = _feedback_formats(feedback_format, FEEDBACK_FORMATS)
+            check_outputs(gradebook, feedback, inputs, feedback_suffixes=[f".{f}" for f in formats],
+                          class_report=class_report)
             keys = load_keys(key)
             if not keys:
                 raise ExerciseError(None, "no exercise files found in " + ", ".join(map(str, key)),
@@ -76,7 +82,12 @@ def register(app: typer.Typer) -> None:
                 if gradebook is not None:
                     write_gradebook(gradebook, report, protect=inputs)
                 if feedback is not None:
-                    write_feedback(feedback, report, lang.value, protect=inputs)
+                    with _progress("feedback PDF") as advance:
+                        write_feedback(feedback, report, lang.value, protect=inputs, formats=formats,
+                                       keys=keys, reveal=reveal, progress=advance)
+                if class_report is not None:
+                    from robodyn.templates.class_report import write_class_report
+                    write_class_report(class_report, report, lang.value, protect=inputs)
         if format is CheckFormat.json:
             typer.echo(json.dumps(report_to_data(report, lang.value), ensure_ascii=False, indent=2))
         else:
@@ -85,8 +96,21 @@ def register(app: typer.Typer) -> None:
                 typer.echo(f"error: {printable(str(error))}", err=True)
 
 
+def _feedback_formats(values: list[str], known: tuple[str, ...]) -> list[str]:
+    """``--feedback-format md,html --feedback-format pdf`` -> ``["md", "html", "pdf"]``."""
+    chosen = [part.strip().lower() for value in values for part in value.split(",") if part.strip()]
+    for fmt in chosen:
+        if fmt not in known:
+            raise typer.BadParameter(f"{fmt!r} is not one of {', '.join(map(repr, known))}",
+                                     param_hint="'--feedback-format'")
+    return [fmt for fmt in known if fmt in chosen] or ["md"]
+
+
 class _progress:
     """A rich progress bar on stderr when it is a terminal; otherwise nothing."""
+
+    def __init__(self, description: str = "check"):
+        self._description = description
 
     def __enter__(self):
         self._bar = None
@@ -101,7 +125,7 @@ class _progress:
         def advance(done: int, total: int) -> None:
             if self._task is None:
                 self._bar.start()
-                self._task = self._bar.add_task("check", total=total)
+                self._task = self._bar.add_task(self._description, total=total)
             self._bar.update(self._task, completed=done)
 
         return advance

@@ -55,7 +55,8 @@ def test_json_report_follows_the_contract(key_dir):
     assert lucia["name"] == "Lucía Fernández" and lucia["source"].endswith("S01.yaml")
     assert (lucia["score"], lucia["max_score"]) == (4, 5)
     g2 = next(item for item in lucia["items"] if item["item"] == "G.2")
-    assert set(g2) == {"exercise", "item", "answer", "verdict", "score", "max_score", "feedback", "note"}
+    assert set(g2) == {"exercise", "item", "answer", "verdict", "score", "max_score", "feedback", "note",
+                       "consistent_with", "departs"}
     assert g2["verdict"] == "incorrect" and g2["feedback"] == "el signo de toda la expresión está cambiado"
     pablo = {item["item"]: item for item in students["S02"]["items"]}
     assert pablo["tau.1"]["feedback"] == "falta el término m₁ d̈₁"

@@ -76,7 +76,7 @@ class_report:
   title: "Class report"
   summary: "<<students>> students, <<items>> results"
   item: "<<exercise>>: <<item>>"
-  answered: "<<total>> answers"
+  answered: "answers: <<total>>"
   count_axis: "students"
   mistakes: "Common mistakes"
   no_mistakes: "No mistake named."

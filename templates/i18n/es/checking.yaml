@@ -76,7 +76,7 @@ class_report:
   title: "Informe del grupo"
   summary: "<<students>> alumnos, <<items>> resultados"
   item: "<<exercise>>: <<item>>"
-  answered: "<<total>> respuestas"
+  answered: "respuestas: <<total>>"
   count_axis: "alumnos"
   mistakes: "Errores frecuentes"
   no_mistakes: "Ningún error identificado."
