@@ -60,9 +60,9 @@ def test_every_checking_module_imports_first_in_a_fresh_interpreter():
     # the checking package imports the templates that word it; neither may need the other first
     import subprocess
     import sys
-    modules = ["robodyn.templates.feedback", "robodyn.templates.feedback_text", "robodyn.templates.messages",
+    modules = ["robodyn.templates.feedback", "robodyn.templates.class_report", "robodyn.templates.feedback_text", "robodyn.templates.messages",
                *(f"robodyn.solvers.checking.{name}" for name in (
-                   "answers", "batch", "check", "diagnosis", "judge", "keys", "numeric", "outputs",
+                   "answers", "batch", "check", "class_summary", "departure", "diagnosis", "judge", "keys", "numeric", "outputs",
                    "report", "results", "sampler", "targets"))]
     for module in modules:
         done = subprocess.run([sys.executable, "-c", f"import {module}"], capture_output=True, text=True)
