@@ -118,6 +118,9 @@ def result_name(path: str, style: str = "text") -> str | None:
     return text
 
 
+_SHORT_ANSWER = 40   # characters of an earlier answer quoted in a one-line remark
+
+
 def consistent_sentence(pairs: Sequence[tuple[str, str]], lang: str = "es", style: str = "text",
                         parsed: Mapping[str, Any] | None = None, joints: Sequence = (),
                         escape=None) -> str:
@@ -139,6 +142,9 @@ def consistent_sentence(pairs: Sequence[tuple[str, str]], lang: str = "es", styl
         else:
             left = name or printable(path)
             right = line_text(value, indices) if value is not None else printable(" ".join(written.split()))
+            if len(right) > _SHORT_ANSWER:   # one line of a table: a long answer is named only
+                shown.append(left)
+                continue
         shown.append(fill(sentences["consistent_pair"], {"name": left, "answer": right}))
     listed = shown[0] if len(shown) == 1 else fill(sentences["consistent_last"], {
         "first": sentences["consistent_join"].join(shown[:-1]), "last": shown[-1]})

@@ -151,7 +151,7 @@ def test_the_source_document_is_right_except_for_m1_in_exercise_10():
                      ("u05-e10", "M"): "partial"}
     assert len(verdicts) == 15
     feedback = {i["item"]: i["feedback"] for i in source["items"] if i["exercise"] == "u05-e10"}
-    assert feedback["tau.1"] == "falta el término m₁ d̈₁"
+    assert feedback["tau.1"] == "coherente con tu M y M₁,₁ = $m_2 + m_3$; falta el término m₁ d̈₁"
     tau1 = next(i for i in source["items"] if i["item"] == "tau.1")
     assert tau1["score"] == 1
     assert feedback["M.1.1"] == "falta el término m₁"
