@@ -1,7 +1,8 @@
 """One parsed answer against its key value: verdict, fraction right, diagnoses, notes.
 
 A scalar is compared at the sampler's points; a vector or matrix entry by entry (a row
-vector counts for a column one), the score being the fraction of right entries. A numeric
+vector counts for a column one). A wrong answer's credit is :mod:`.credit`'s: the entries
+that carry work, each by its terms, as the exercise's ``partial`` says. A numeric
 agreement is confirmed symbolically (the exact trig zero test of
 :mod:`robodyn.solvers.expressions.trig`, then ``simplify`` on a small budget); a difference
 that is numerically nil but symbolically not is a rounded constant, accepted with a note.
@@ -15,6 +16,7 @@ from typing import Sequence
 import numpy as np
 import sympy as sp
 
+from robodyn.solvers.checking import credit
 from robodyn.solvers.checking import diagnosis as fb
 from robodyn.solvers.checking.diagnosis import Diagnosis
 from robodyn.solvers.checking.keys import AnswerKey
@@ -53,11 +55,11 @@ def judge(key: AnswerKey, target: Target, parsed: sp.Basic, settings: Settings):
             notes = confirm_all(answer, expected, sampler, settings)
             return "correct", 1.0, [], notes
         if target.path == "C" and key.Mdot is not None:
-            verdict = other_coriolis(key, answer, expected, sampler)
+            verdict = other_coriolis(key, answer, expected, sampler, right)
             if verdict is not None:
                 return verdict
-        fraction = sum(right) / len(right)
-        verdict = "partial" if any(right) else "incorrect"
+        fraction = credit.matrix_fraction(answer, expected, right, key.partial, settings.credit_seconds)
+        verdict = credit.verdict_of(fraction)
         with time_limit(settings.diagnosis_seconds) as limit:
             diagnoses = fb.diagnose_matrix(answer, expected, right, sampler, key,
                                            key.variants.get(target.base, ()), target.base)
@@ -74,7 +76,8 @@ def judge(key: AnswerKey, target: Target, parsed: sp.Basic, settings: Settings):
         diagnoses = fb.diagnose(parsed, expected, sampler, key)
     if limit.expired:
         diagnoses = [Diagnosis("no_detail")]
-    return "incorrect", 0.0, diagnoses, []
+    fraction = credit.scalar_fraction(parsed, expected, key.partial, settings.credit_seconds)
+    return credit.verdict_of(fraction), fraction, diagnoses, []
 
 
 def as_shape(parsed: sp.Basic, shape: tuple[int, int]) -> sp.MatrixBase | None:
@@ -116,8 +119,12 @@ def confirm_all(answers: Sequence, expected: Sequence, sampler: Sampler, setting
     return []
 
 
-def other_coriolis(key: AnswerKey, answer: sp.MatrixBase, expected: sp.MatrixBase, sampler: Sampler):
-    """A C that is not Christoffel's but gives the same C q̇: right if Ṁ − 2C stays skew."""
+def other_coriolis(key: AnswerKey, answer: sp.MatrixBase, expected: sp.MatrixBase, sampler: Sampler,
+                   right: Sequence[bool] | None = None):
+    """A C that is not Christoffel's but gives the same C q̇: right if Ṁ − 2C stays skew.
+
+    Otherwise its credit is the fraction of Christoffel's considered entries it has right
+    (each entry all or nothing; nothing under ``partial: none``)."""
     qd = sp.ImmutableMatrix(key.qd)
     if not all(sampler.same(a, k) for a, k in zip(answer * qd, expected * qd)):
         return None
@@ -125,6 +132,7 @@ def other_coriolis(key: AnswerKey, answer: sp.MatrixBase, expected: sp.MatrixBas
     skew = all(sampler.same(N[i, j], -N[j, i]) for i in range(N.rows) for j in range(i, N.cols))
     if skew:
         return "correct", 1.0, [], [Diagnosis("not_christoffel")]
-    right = [sampler.same(a, k) for a, k in zip(answer, expected)]
-    verdict = "partial" if any(right) else "incorrect"
-    return verdict, sum(right) / len(right), [Diagnosis("not_skew")], []
+    if right is None:
+        right = [sampler.same(a, k) for a, k in zip(answer, expected)]
+    fraction = 0.0 if key.partial == "none" else credit.entry_fraction(expected, right)
+    return credit.verdict_of(fraction), fraction, [Diagnosis("not_skew")], []

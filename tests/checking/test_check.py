@@ -90,24 +90,26 @@ def test_a_decimal_that_is_only_close_is_wrong(keys):
 
 # --------------------------------------------------------------------------- partial credit and points
 
-def test_mass_matrix_missing_m1_is_partial_with_eight_of_nine_entries(keys):
-    # the seed's M: every entry right except M_11 = m2 + m3
+def test_mass_matrix_missing_m1_is_partial_with_m11_earning_two_of_its_three_terms(keys):
+    # the seed's M: every entry right except M_11 = m2 + m3; the five non-zero entries count
     seed_M = ("[[m2 + m3, -m3*(L3+l3)*sin(theta2), 0],"
               " [-m3*(L3+l3)*sin(theta2), Ix3*sin(theta3)^2 + Iy3*cos(theta3)^2 + m3*(L3+l3)^2 + Iz2, 0],"
               " [0, 0, Iz3]]")
     result = grade(keys, "u05-e10", "M", seed_M)
     assert result.verdict == "partial"
-    assert result.score == pytest.approx(8 / 9, abs=1e-6)
+    assert result.score == pytest.approx((4 + 2 / 3) / 5, abs=1e-6)
     assert [d.entry for d in result.diagnoses] == [(1, 1)]
 
 
 def test_points_of_the_exercise_file_scale_the_score(keys):
-    # t-cuboid sets points: {inertia.1: 2}; the centre-of-mass tensor gets the 6 zero products right
+    # t-cuboid sets points: {inertia.1: 2}; the key is diagonal, so only its 3 diagonal entries
+    # count: the centre-of-mass tensor has 1 of I_xx's 3 terms right and one extra (1/6), none
+    # of I_yy's 2 (0), 1 of I_zz's 2 and one extra (1/4)
     centre = "[[m (b^2 + c^2)/12, 0, 0], [0, m (a^2 + c^2)/12, 0], [0, 0, m (a^2 + b^2)/12]]"
     result = grade(keys, "t-cuboid", "inertia.1", centre)
     assert result.max_score == 2.0
     assert result.verdict == "partial"
-    assert result.score == pytest.approx(2 * 6 / 9, abs=1e-6)
+    assert result.score == pytest.approx(2 * (1 / 6 + 0 + 1 / 4) / 3, abs=1e-6)
 
 
 def test_a_vector_with_the_wrong_shape_is_incorrect(keys):
@@ -151,8 +153,10 @@ def test_a_coriolis_matrix_with_right_c_qdot_but_no_skew_symmetry_is_not_correct
 
 def test_entries_of_c_compare_with_the_christoffel_symbols(keys):
     other, _ = _christoffel_variants(keys)
-    # C_12 of the other split is not Christoffel's C_12, although C q̇ agrees
-    assert grade(keys, "u05-e10", "C.1.2", str(other[0, 1])).verdict == "incorrect"
+    # C_12 of the other split is not Christoffel's C_12, although C q̇ agrees: it has
+    # Christoffel's two terms and one more, so it earns (2 - 1/2)/2 of the point
+    entry = grade(keys, "u05-e10", "C.1.2", str(other[0, 1]))
+    assert (entry.verdict, entry.score) == ("partial", 0.75)
     assert grade(keys, "u05-e10", "C.1.2", "-m3*(L3+l3)*theta2_dot*cos(theta2)").verdict == "correct"
 
 

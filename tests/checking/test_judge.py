@@ -24,9 +24,10 @@ def test_a_row_vector_counts_for_a_column_and_other_shapes_do_not():
     assert as_shape(sp.Integer(1), column.shape) is None
 
 
-def test_judge_gives_the_fraction_of_right_entries(unit_keys):
+def test_judge_gives_the_fraction_of_right_considered_entries(unit_keys):
+    # G_1 = 0 left zero does not count; G_3 = 0 filled in counts as a wrong entry
     verdict, fraction, diagnoses, notes = _judge(unit_keys, "G", "[0, g*m3*(L3 + l3)*cos(theta2), 1]")
-    assert (verdict, round(fraction, 4), notes) == ("partial", 0.6667, [])
+    assert (verdict, round(fraction, 4), notes) == ("partial", 0.5, [])
     assert [(d.kind, d.entry) for d in diagnoses] == [("extra_term", (3,))]
     verdict, fraction, diagnoses, _ = _judge(unit_keys, "G", "[0, 0]")
     assert (verdict, fraction, diagnoses[0].kind) == ("incorrect", 0.0, "shape")

@@ -60,7 +60,8 @@ def test_json_report_follows_the_contract(key_dir):
     pablo = {item["item"]: item for item in students["S02"]["items"]}
     assert pablo["tau.1"]["feedback"] == "falta el término m₁ d̈₁"
     assert pablo["numeric.mass"]["verdict"] == "correct" and pablo["numeric.mass"]["answer"] == "2827.430"
-    assert students["S11"]["items"][0]["verdict"] == "incorrect"
+    # S11's M.1.1 = m2 + m3 has 2 of the 3 terms of m1 + m2 + m3
+    assert (students["S11"]["items"][0]["verdict"], students["S11"]["items"][0]["score"]) == ("partial", 0.6667)
 
 
 def test_english_feedback(key_dir):
@@ -80,10 +81,10 @@ def test_table_gradebook_and_feedback_documents(key_dir, tmp_path):
         rows = list(csv.reader(handle))
     assert rows[0] == ["student_id", "student_name", "exercise", "item", "verdict", "score", "max_score"]
     assert ["S01", "Lucía Fernández", "u05-e10", "G.2", "incorrect", "0", "1"] in rows
-    assert ["S11", "Juan Pérez", "u05-e10", "M.1.1", "incorrect", "0", "1"] in rows
+    assert ["S11", "Juan Pérez", "u05-e10", "M.1.1", "partial", "0.6667", "1"] in rows
     assert len(rows) == 1 + 5 + 2 + 1
     document = (feedback / "S11.md").read_text(encoding="utf-8")
-    assert "`M.1.1` — incorrecta" in document
+    assert "`M.1.1` — parcial" in document
     assert "$$m_{2} + m_{3}$$" in document
     assert "falta el término $m_{1}$" in document
     assert sorted(p.name for p in feedback.iterdir()) == ["S01.md", "S10.md", "S11.md"]
@@ -133,7 +134,8 @@ def test_an_unreadable_key_names_its_line(tmp_path):
 
 def test_the_source_document_is_right_except_for_m1_in_exercise_10():
     # The seed's own results, checked against robodyn's solutions of exercises 8, 9, 10:
-    # the source drops m_1 d1_ddot from tau_1 and m_1 from M_11 (so the whole M is partial).
+    # the source drops m_1 d1_ddot from tau_1 and m_1 from M_11: each earns credit for the
+    # terms it has (6 of 7, 2 of 3), and M for its five non-zero entries ((4 + 2/3) / 5).
     result = run(EXERCISES / "source-answers.yaml", "--key", EXERCISES, "--format", "json", "--jobs", "1")
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
@@ -142,8 +144,11 @@ def test_the_source_document_is_right_except_for_m1_in_exercise_10():
     assert source["id"] == "fuente"
     verdicts = {(i["exercise"], i["item"]): i["verdict"] for i in source["items"]}
     wrong = {item: verdict for item, verdict in verdicts.items() if verdict != "correct"}
-    assert wrong == {("u05-e10", "tau.1"): "incorrect", ("u05-e10", "M.1.1"): "incorrect",
+    assert wrong == {("u05-e10", "tau.1"): "partial", ("u05-e10", "M.1.1"): "partial",
                      ("u05-e10", "M"): "partial"}
+    scores = {i["item"]: i["score"] for i in source["items"] if i["exercise"] == "u05-e10"}
+    assert (scores["tau.1"], scores["M.1.1"], scores["M"]) == (0.8571, 0.6667, 0.9333)
+    assert source["score"] == 14.4571
     assert len(verdicts) == 15
     feedback = {i["item"]: i["feedback"] for i in source["items"] if i["exercise"] == "u05-e10"}
     assert feedback["tau.1"] == "falta el término m₁ d̈₁"
