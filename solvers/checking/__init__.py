@@ -13,7 +13,8 @@
 - :mod:`.keys`: solved exercises -> :class:`AnswerKey`; :mod:`.targets`: item paths -> key values;
 - :mod:`.sampler`: evaluation at random points of the domain;
 - :mod:`.check`: one item, one student; :mod:`.judge`: symbolic answers; :mod:`.numeric`:
-  numbers with units; :mod:`.diagnosis`: what is wrong, as data;
+  numbers with units; :mod:`.diagnosis`: what is wrong, as data; :mod:`.credit`: the
+  partial credit of a wrong answer (considered entries, term by term);
 - :mod:`.batch`: many files over a process pool that survives a dying worker;
 - :mod:`.results`: :class:`ItemResult`, :class:`StudentResult`, :class:`CheckReport`, :class:`Settings`;
 - :mod:`.report`: JSON data, gradebook, feedback folder; :mod:`.outputs`: where outputs may go.
