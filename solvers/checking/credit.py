@@ -29,6 +29,7 @@ number in [0, 1) (pure computation: the sentences are :mod:`robodyn.templates.fe
 from __future__ import annotations
 
 from functools import lru_cache
+from math import comb
 from typing import Sequence
 
 import sympy as sp
@@ -120,8 +121,11 @@ def term_credit(answer: sp.Expr, expected: sp.Expr) -> float:
     Strictly below 1: an answer whose canonical form is the key's would be right, and if
     the sampler disagreed with that, nothing is measured (0). Over :data:`MAX_TERMS` terms
     on either side, 0."""
-    wanted = _key_terms(expected)
-    written = terms_of(answer)
+    try:
+        wanted = _key_terms(expected)
+        written = _terms(answer, MAX_TERMS)
+    except Exception:  # noqa: BLE001 - an expression credit cannot measure earns none, never an error
+        return 0.0
     if not wanted or written is None:
         return 0.0
     right = sum(1 for monomial, coefficient in written.items() if wanted.get(monomial) == coefficient)
@@ -134,7 +138,7 @@ def term_credit(answer: sp.Expr, expected: sp.Expr) -> float:
 @lru_cache(maxsize=4096)
 def _key_terms(expected: sp.Expr) -> dict | None:
     """The key's terms, once per key expression (a key value is graded for the whole class)."""
-    return terms_of(expected)
+    return _terms(expected, MAX_TERMS)
 
 
 def terms_of(expr: sp.Expr, cap: int = MAX_TERMS) -> dict | None:
@@ -143,33 +147,126 @@ def terms_of(expr: sp.Expr, cap: int = MAX_TERMS) -> dict | None:
     The canonical form, the same for key and answer: angle sums and multiples written with
     single angles (``expand_trig``), the product expanded, every cos(x)ⁿ with n ≥ 2 written as
     (1 − sin(x)²)^⌊n/2⌋ cos(x)^(n mod 2) and expanded again: a normal form modulo
-    sin² + cos² = 1, so m l² (sin² θ + cos² θ) is the one term m l²."""
-    expr = sp.expand(sp.expand_trig(sp.expand(expr)))
-    if _count(expr) > cap:
+    sin² + cos² = 1, so m l² (sin² θ + cos² θ) is the one term m l². A monomial is a product
+    of powers of symbols, sines and cosines, and any other factor taken whole (1/(a + b),
+    √h, exp(x), π)."""
+    found = _terms(expr, cap)
+    if found is None:
         return None
-    if expr.has(sp.cos):
-        expr = sp.expand(sp.Add(*(_fewer_cosines(term) for term in sp.Add.make_args(expr))))
-        if _count(expr) > cap:
-            return None
-    found: dict = {}
-    for term in sp.Add.make_args(expr):
-        if term == 0:
+    return {sp.Mul(*(base ** exponent for base, exponent in monomial)): _QQ.to_sympy(coefficient)
+            for monomial, coefficient in found.items()}
+
+
+_QQ = sp.QQ
+
+
+class _TooMany(Exception):
+    """An expansion past the term cap (inside :func:`_terms` only)."""
+
+
+def _terms(expr: sp.Expr, cap: int) -> dict | None:
+    """:func:`terms_of` with each monomial as a frozenset of (base, exponent) pairs.
+
+    The expansion is polynomial arithmetic over the rationals in a ring whose generators
+    are the factors of ``expr`` (much faster than sympy's ``expand`` on a key of a few
+    hundred terms); a power of a base is one generator per base and exponent step, and the
+    monomial adds up each base's exponents, so 1/x · x² is x and x · √x is x^(3/2)."""
+    expr = sp.expand_trig(expr)
+    atoms: dict[sp.Basic, tuple[sp.Basic, sp.Rational]] = {}
+    _atoms(expr, atoms)
+    for atom in list(atoms):       # each angle gets both its sine and its cosine
+        if isinstance(atom, (sp.sin, sp.cos)):
+            for other in (sp.sin(atom.args[0]), sp.cos(atom.args[0])):
+                atoms.setdefault(other, (other, sp.Integer(1)))
+    gens = sorted(atoms, key=sp.default_sort_key)
+    if not gens:
+        return {frozenset(): _QQ.from_sympy(expr)} if expr != 0 else {}
+    ring = sp.polys.rings.PolyRing(gens, _QQ)
+    index = {atom: n for n, atom in enumerate(gens)}
+    try:
+        polynomial = _polynomial(expr, ring, index, 10 * cap)
+    except _TooMany:
+        return None
+    found = dict(polynomial.terms())
+    for atom in gens:
+        if isinstance(atom, sp.cos):
+            found = _fewer_cosines(found, index[atom], index[sp.sin(atom.args[0])])
+    if len(found) > cap:
+        return None
+    terms: dict[frozenset, object] = {}
+    for exponents, coefficient in found.items():
+        powers: dict[sp.Basic, sp.Rational] = {}
+        for n, e in enumerate(exponents):
+            if e:
+                base, step = atoms[gens[n]]
+                powers[base] = powers.get(base, 0) + step * e
+        monomial = frozenset((base, e) for base, e in powers.items() if e != 0)
+        terms[monomial] = terms.get(monomial, _QQ.zero) + coefficient
+    return {monomial: c for monomial, c in terms.items() if c}
+
+
+def _atoms(expr: sp.Basic, atoms: dict) -> None:
+    """The ring's generators of ``expr``: atom -> (base, exponent step)."""
+    if expr.is_Rational:
+        return
+    if expr.is_Add or expr.is_Mul:
+        for arg in expr.args:
+            _atoms(arg, atoms)
+        return
+    if expr.is_Pow and expr.exp.is_Rational:
+        exponent = expr.exp
+        if exponent.is_Integer and exponent > 0:
+            _atoms(expr.base, atoms)
+            return
+        step = sp.Rational(1 if exponent > 0 else -1, exponent.q)
+        atoms.setdefault(expr.base ** step, (expr.base, step))
+        return
+    atoms.setdefault(expr, (expr, sp.Integer(1)))
+
+
+def _polynomial(expr: sp.Basic, ring, index: dict, limit: int):
+    """``expr`` as an element of ``ring``; _TooMany when a step grows past ``limit`` terms."""
+    if expr.is_Rational:
+        return ring(_QQ.from_sympy(expr))
+    if expr.is_Add:
+        total = ring.zero
+        for arg in expr.args:
+            total += _polynomial(arg, ring, index, limit)
+        return total
+    if expr.is_Mul:
+        product = ring.one
+        for arg in expr.args:
+            product *= _polynomial(arg, ring, index, limit)
+            if len(product) > limit:
+                raise _TooMany
+        return product
+    if expr.is_Pow and expr.exp.is_Rational:
+        exponent = expr.exp
+        if exponent.is_Integer and exponent > 0:
+            base = _polynomial(expr.base, ring, index, limit)
+            n = int(exponent)
+            if len(base) > 1 and comb(len(base) + n - 1, n) > limit:
+                raise _TooMany
+            return base ** n
+        step = sp.Rational(1 if exponent > 0 else -1, exponent.q)
+        return ring.gens[index[expr.base ** step]] ** abs(int(exponent.p))
+    return ring.gens[index[expr]]
+
+
+def _fewer_cosines(terms: dict, c: int, s: int) -> dict:
+    """Each cos(x)ⁿ (n ≥ 2, exponent slot ``c``) written as (1 − sin(x)²)^⌊n/2⌋ cos(x)^(n mod 2)."""
+    out: dict = {}
+    for exponents, coefficient in terms.items():
+        n = exponents[c]
+        if n < 2:
+            out[exponents] = out.get(exponents, _QQ.zero) + coefficient
             continue
-        coefficient, monomial = term.as_coeff_Mul()
-        found[monomial] = found.get(monomial, 0) + coefficient
-    return {monomial: c for monomial, c in found.items() if c != 0}
-
-
-def _count(expr: sp.Expr) -> int:
-    return len(expr.args) if expr.is_Add else 1
-
-
-def _fewer_cosines(term: sp.Expr) -> sp.Expr:
-    """``term`` with each cos(x)ⁿ (n ≥ 2) written as (1 − sin(x)²)^⌊n/2⌋ cos(x)^(n mod 2)."""
-    factors = []
-    for factor in sp.Mul.make_args(term):
-        if factor.is_Pow and isinstance(factor.base, sp.cos) and factor.exp.is_Integer and factor.exp >= 2:
-            n = int(factor.exp)
-            factor = (1 - sp.sin(factor.base.args[0]) ** 2) ** (n // 2) * factor.base ** (n % 2)
-        factors.append(factor)
-    return sp.Mul(*factors)
+        half = n // 2
+        base = list(exponents)
+        base[c] = n % 2
+        for k in range(half + 1):
+            reduced = list(base)
+            reduced[s] += 2 * k
+            key = tuple(reduced)
+            out[key] = out.get(key, _QQ.zero) + coefficient * comb(half, k) * (-1) ** k
+    return {exponents: value for exponents, value in out.items() if value}

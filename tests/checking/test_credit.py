@@ -84,6 +84,14 @@ def test_a_term_is_a_rational_coefficient_times_a_monomial():
     assert credit.terms_of(sp.Integer(0)) == {}
 
 
+def test_powers_of_one_base_add_up_whichever_way_they_are_written():
+    x, a, b = sp.symbols("x a b", positive=True)
+    assert _same_terms(sp.sqrt(x) * (x + 1), x ** sp.Rational(3, 2) + sp.sqrt(x))
+    assert _same_terms((x**2 + a) / x, x + a / x)
+    assert _same_terms(a / (a + b) ** 2, a * ((a + b) ** -1) ** 2)
+    assert credit.terms_of(sp.pi * a / 3) == {sp.pi * a: sp.Rational(1, 3)}
+
+
 # --------------------------------------------------------------------------- term credit
 
 def test_term_credit_counts_right_terms_and_takes_half_a_term_per_extra_one():
@@ -103,6 +111,9 @@ def test_past_the_term_cap_there_is_no_term_credit():
     huge = sp.Add(*names) ** 4                       # 715 terms once expanded
     assert credit.terms_of(huge) is None
     assert credit.term_credit(huge + names[0], names[0] + names[1]) == 0
+    started = time.monotonic()
+    assert credit.terms_of((names[0] + names[1] + 1) ** 100) is None   # refused before expanding
+    assert time.monotonic() - started < 1
     square = sp.Add(*names) ** 2                      # 55 terms
     assert len(credit.terms_of(square, cap=55)) == 55
     assert credit.terms_of(square, cap=54) is None
