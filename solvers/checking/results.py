@@ -30,8 +30,8 @@ class Settings:
     answer_seconds: float = 2.0        # parse + judge; beyond it the answer is invalid
     diagnosis_seconds: float = 1.0     # naming the mistake; beyond it the verdict stands alone
     confirm_seconds: float = 0.3       # symbolic confirmation of a numeric agreement
-    credit_seconds: float = 0.5        # term credit of a wrong answer; beyond it the terms not
-                                       # yet matched earn nothing
+    credit_seconds: float = 0.5        # term credit of a wrong answer; beyond it what is not yet
+                                       # measured (an expression, a matrix's entries) earns none
     file_seconds: float = 60.0         # one answer file (or one student of a class CSV); beyond
                                        # it the file's remaining answers are invalid
     relative_tolerance: float = 1e-8
