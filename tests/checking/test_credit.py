@@ -242,6 +242,8 @@ def test_the_partial_mode_reaches_the_json_report(tmp_path):
     scores = {}
     for mode in ("terms", "none"):
         key = _with_partial(tmp_path, mode)
+        # τ₁ is consistent with the same answer's M₁₁: without follow-through it shows its own credit
+        key.write_text(key.read_text(encoding="utf-8") + "follow_through: 0\n", encoding="utf-8")
         result = CliRunner().invoke(app, ["check", str(answers), "--key", str(key), "--format", "json",
                                           "--jobs", "1"])
         assert result.exit_code == 0, result.output

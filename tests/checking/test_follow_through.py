@@ -51,7 +51,8 @@ def test_the_tensor_at_the_centre_follows_from_the_students_centre_of_mass(unit_
                                          "inertia_com.2.2": "m*(2*h**2 + 3*R**2)/20 - m*h**2/8"})
     assert found["inertia_com.1.1"].verdict == "follow_through"
     assert found["inertia_com.1.1"].consistent_with == (("center_of_mass", "[0, 0, h/3]"),)
-    assert found["inertia_com.2.2"].verdict == "incorrect"   # not what their c gives either
+    # not what their c gives either: its own term credit, no follow-through
+    assert found["inertia_com.2.2"].verdict == "partial" and found["inertia_com.2.2"].consistent_with == ()
 
 
 def test_an_unanswered_middle_result_is_recomputed_from_the_students_earlier_one(unit_keys):
@@ -73,7 +74,7 @@ def test_tau_follows_from_the_students_own_M_and_C_follows_from_M(unit_keys):
         "tau.1": f"{key.results['tau'][0]}",
     })
     assert (found["tau.2"].verdict, found["tau.2"].consistent_with) == ("follow_through", (("M.2.2", f"{M22} + m3*L3**2"),))
-    assert found["tau.3"].verdict == "incorrect"
+    assert found["tau.3"].verdict == "partial" and found["tau.3"].consistent_with == ()
     assert found["tau.1"].verdict == "correct"
     assert found["tau.2"].departs == "M.2.2"
 
@@ -165,7 +166,7 @@ want: [energies, dynamics, matrices]
 
 
 @pytest.mark.parametrize("wrench, verdict", [("", "follow_through"),
-                                             ("  tool_wrench: {f: [0, fy, 0]}", "incorrect")])
+                                             ("  tool_wrench: {f: [0, fy, 0]}", "partial")])
 def test_gravity_follows_from_the_potential_energy_only_where_it_is_its_gradient(tmp_path, wrench, verdict):
     # U = g (m1 l1 s1 + m2 (L1 s1 + l2 s12)); written with l2 for L1 in the second term, the
     # student's G₁ = g (m1 l1 + m2 l2) c1 + g m2 l2 c12 follows from their U. With a tool
@@ -177,5 +178,5 @@ def test_gravity_follows_from_the_potential_energy_only_where_it_is_its_gradient
         "potential_energy": "g*(m1*l1*sin(theta1) + m2*(l2*sin(theta1) + l2*sin(theta1 + theta2)))",
         "G.1": "g*(m1*l1 + m2*l2)*cos(theta1) + g*m2*l2*cos(theta1 + theta2)",
     })
-    assert found["potential_energy"].verdict == "incorrect"
+    assert found["potential_energy"].verdict == "partial"    # 2 of 3 terms
     assert found["G.1"].verdict == verdict

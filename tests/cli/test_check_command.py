@@ -102,7 +102,7 @@ def test_bad_files_are_reported_with_file_and_line_and_the_rest_goes_on(key_dir)
     # every student with a readable id is graded: a duplicate or a broken line costs that answer
     assert ids == {"S01", "S30", "S31", "B01", "B02", "B04"}
     broken = next(s for s in data["students"] if s["id"] == "B02")
-    assert {i["item"]: i["verdict"] for i in broken["items"]} == {"tau.1": "invalid", "M.1.1": "incorrect"}
+    assert {i["item"]: i["verdict"] for i in broken["items"]} == {"tau.1": "invalid", "M.1.1": "partial"}
     lost = next(s for s in data["students"] if s["id"] == "B04")
     verdicts = {i["item"]: i["verdict"] for i in lost["items"]}
     assert verdicts == {"tau.1": "invalid", "tau.9": "invalid", "M.3.3": "correct"}
