@@ -70,11 +70,13 @@ def follow_through(work: StudentWork, target: Target, parsed: Any, sampler: Samp
     earlier = [path for path in work.wrong if _family(path) in upstream(key, target.base)]
     if not earlier or not _holds(key, target.base, sampler):
         return None
-    recomputed = _recomputed(work, target.base)
-    if recomputed is None:
-        return None
-    expected = _entry(recomputed, target.entry)
-    if not _same(parsed, expected, sampler):
+    # a result the student did not answer is either recomputed from their earlier answers
+    # (they carried the error through it) or the key's (they found it another way)
+    for transitive in (True, False):
+        recomputed = _recomputed(work, target.base, transitive=transitive)
+        if recomputed is not None and _same(parsed, _entry(recomputed, target.entry), sampler):
+            break
+    else:
         return None
     earlier.sort(key=lambda path: (work.lines.get(path) or 0, path))
     return FollowThrough(tuple((path, work.wrong[path]) for path in earlier))
@@ -92,17 +94,19 @@ def numeric_follow_through(work: StudentWork, target: Target, text: str, setting
     earlier = [path for path in work.wrong if _family(path) in chain]
     if not target.numeric or key.follow_through <= 0 or not earlier or not key.values_si:
         return None
-    value = _value(work, symbolic)
-    if value is None:
-        return None
     scale = unit_factor(target.quantity, key.units) if target.quantity else 1
-    numbers = value.subs(key.values_si) / scale if not isinstance(value, sp.MatrixBase) \
-        else sp.ImmutableMatrix(value.subs(key.values_si)) / scale
-    if numbers.free_symbols:
-        return None
-    own = Target(target.path, target.base, sp.N(_entry(numbers, target.entry), 15), target.entry,
-                 True, target.quantity)
-    if judge_numeric(key, own, text, settings)[0] != "correct":
+    for transitive in (True, False):
+        value = _value(work, symbolic, transitive=transitive)
+        if value is None:
+            return None
+        numbers = value.subs(key.values_si) / scale
+        if numbers.free_symbols:
+            continue
+        own = Target(target.path, target.base, sp.N(_entry(numbers, target.entry), 15), target.entry,
+                     True, target.quantity)
+        if judge_numeric(key, own, text, settings)[0] == "correct":
+            break
+    else:
         return None
     earlier.sort(key=lambda path: (work.lines.get(path) or 0, path))
     return FollowThrough(tuple((path, work.wrong[path]) for path in earlier))
@@ -159,18 +163,20 @@ def _key_value(key: AnswerKey, base: str) -> Any:
     return None if found is None else found.value
 
 
-def _value(work: StudentWork, base: str, depth: int = 0) -> Any:
-    """The student's version of a whole result (None when the key has no such result)."""
-    if base in work._values:
-        return work._values[base]
+def _value(work: StudentWork, base: str, depth: int = 0, transitive: bool = True) -> Any:
+    """The student's version of a whole result (None when the key has no such result);
+    ``transitive``: an unanswered result is recomputed from the student's earlier ones."""
+    if (base, transitive) in work._values:
+        return work._values[(base, transitive)]
     start = _key_value(work.key, base)
     if start is None:
         return None
-    if depth < 8 and not _answered(work, base) and _dependencies(work.key, base):
-        start = _recomputed(work, base, depth + 1) if _uses_wrong(work, base) else start
-        start = _key_value(work.key, base) if start is None else start
+    if transitive and depth < 8 and not _answered(work, base) and _dependencies(work.key, base) \
+            and _uses_wrong(work, base):
+        recomputed = _recomputed(work, base, depth + 1)
+        start = start if recomputed is None else recomputed
     value = _overlaid(work, base, start)
-    work._values[base] = value
+    work._values[(base, transitive)] = value
     return value
 
 
@@ -219,10 +225,10 @@ def _shaped(parsed: Any, like: Any) -> Any:
     return parsed
 
 
-def _recomputed(work: StudentWork, base: str, depth: int = 0) -> Any:
+def _recomputed(work: StudentWork, base: str, depth: int = 0, transitive: bool = True) -> Any:
     """``base`` recomputed from the student's versions of what it depends on."""
     deps = _dependencies(work.key, base)
-    values = {dep.split(".")[0]: _value(work, dep, depth) for dep in deps}
+    values = {dep.split(".")[0]: _value(work, dep, depth, transitive) for dep in deps}
     return _compute(work.key, base, values)
 
 

@@ -180,3 +180,14 @@ def test_gravity_follows_from_the_potential_energy_only_where_it_is_its_gradient
     })
     assert found["potential_energy"].verdict == "partial"    # 2 of 3 terms
     assert found["G.1"].verdict == verdict
+
+
+def test_an_unanswered_middle_result_found_another_way_is_the_keys(unit_keys):
+    # I^1 = I_C + m S((0, 0, h/3)) with I_C found by integration at the centre (not answered):
+    # the chain through the student's own I_C does not give it, the key's I_C does
+    found = grade(unit_keys, "u05-e09", {"center_of_mass.3": "h/3",
+                                         "inertia.1.1.1": "3*m*(h**2 + 4*R**2)/80 + m*h**2/9",
+                                         "numeric.inertia.1.1.1": "7068583.47"})
+    assert found["inertia.1.1.1"].verdict == "follow_through"
+    # the numbers of the key's own I^1 are right as they stand
+    assert found["numeric.inertia.1.1.1"].verdict == "correct"
