@@ -82,7 +82,7 @@ def _mistake(mistake, total: int, item: str, lang: str) -> Markup:
     try:   # the diagnosis's own sentence, without the entry (already in "where")
         text = describe(replace(diagnosis, entry=None), lang, "latex", mistake.joints, _protect)
     except Exception:  # noqa: BLE001 - it quotes what one student wrote, left out of the count
-        text = _protect(diagnosis.kind)
+        return _html(fill(sentences["another"], values))
     return _html(fill(sentences["other"], {**values, "text": text}))
 
 

@@ -89,9 +89,8 @@ def write_class(folder: Path) -> list[Path]:
         answers = _planted(n)
         if n == 23:         # a first attempt and a correction of τ₁: the key written twice
             text = _yaml(student, answers, {"u05-e10": ["    tau.1: 'm1*d1_ddot'"]})
-        elif n == 24:       # a broken line: the quote of G is never closed
-            text = _yaml(student, answers).replace("    G: '[0, g*m3", "    G: '[0, g*m3\n    broken: \"")
-            text = text.replace("    G: '[0, g*m3\n", "    G: \"[0, g*m3\n", 1)
+        elif n == 24:       # a broken line: G's quote opens with " and closes with '
+            text = _yaml(student, answers).replace("    G: '[0,", '    G: "[0,')
         elif n == 25:       # a result the exercise does not have
             text = _yaml(student, answers, {"u05-e10": ["    tau.9: '0'"]})
         elif n == 30:       # answers written as a list: nothing can be graded
@@ -102,3 +101,42 @@ def write_class(folder: Path) -> list[Path]:
         path.write_text(text, encoding="utf-8")
         paths.append(path)
     return paths
+
+
+# (student, exercise, item) -> (verdict, score, max_score) for every row that is not right;
+# every other answer of the 30 files is correct, 1 of 1.
+EXPECTED_WRONG = {
+    **{(f"S{n}", "u05-e10", "M.1.1"): ("partial", 0.6667, 1) for n in range(11, 17)},     # 2 of 3 terms
+    **{(f"S{n}", "u05-e10", "tau.1"): ("follow_through", 1, 1) for n in range(11, 17)},  # = their M q'' + C q' + G
+    **{(f"S{n}", "u05-e09", "center_of_mass.3"): ("incorrect", 0, 1) for n in range(17, 20)},
+    **{(f"S{n}", "u05-e09", "inertia.1.1.1"): ("follow_through", 1, 1) for n in range(17, 20)},
+    ("S20", "u05-e10", "G"): ("incorrect", 0, 1),          # one considered entry, its one term of the wrong sign
+    ("S21", "u05-e10", "G"): ("incorrect", 0, 1),
+    ("S22", "u05-e10", "tau.1"): ("partial", 0.1429, 1),   # 3 of 7 terms right, 4 extra: (3 - 2)/7
+    ("S23", "u05-e10", "tau.1"): ("invalid", 0, 1),        # answered twice: neither attempt graded
+    ("S24", "u05-e10", "G"): ("invalid", 0, 1),            # its line is not YAML
+    ("S25", "u05-e10", "tau.9"): ("invalid", 0, 0),        # no such result
+    ("S27", "u05-e10", "C"): ("partial", 0.2, 1),          # 5 considered entries, C₂₂ right
+    ("S28", "u05-e09", "inertia.1.1.1"): ("partial", 0.25, 1),   # 3mR²/20 right, 3mh²/80 extra: (1 - 1/2)/2
+    ("S29", "u05-e09", "numeric.mass"): ("incorrect", 0, 1),     # kilograms for grams
+    ("S30", "", ""): ("invalid", 0, 0),                   # nothing readable: one row all the same
+}
+# the errors a teacher is told about, as (file name, line)
+EXPECTED_ERRORS = {("S23.yaml", 13), ("S24.yaml", 11), ("S25.yaml", 13), ("S30.yaml", 2)}
+
+
+def expected_gradebook() -> list[tuple[str, str, str, str, str, str]]:
+    """Every row of the gradebook, in file order: (id, exercise, item, verdict, score, max)."""
+    rows = []
+    for n in range(1, 31):
+        student = f"S{n:02d}"
+        if n == 30:
+            items = [("", "")]
+        else:
+            items = list(_planted(n))
+            if n == 25:
+                items.append(("u05-e10", "tau.9"))
+        for exercise, item in items:
+            verdict, score, top = EXPECTED_WRONG.get((student, exercise, item), ("correct", 1, 1))
+            rows.append((student, exercise, item, verdict, f"{score:g}", f"{top:g}"))
+    return rows
