@@ -6,6 +6,9 @@
 exercise or item, an unreadable, empty or over-budget answer (or a numeric one that is
 not finite) is ``invalid``, and
 any other failure while grading becomes that item's ``invalid`` verdict, never the batch's.
+Once every answer of a student is graded, each wrong one is checked against the key
+recomputed from the student's own earlier answers (:mod:`.follow_through`) and told where
+their work first departs.
 A command's own time limit (``--timeout``) passes through. :func:`check_student` grades
 every answer of one student; once the file's grading has used ``Settings.file_seconds``
 (counted from ``started``), its remaining answers are ``invalid`` without being graded, so
