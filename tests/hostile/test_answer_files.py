@@ -43,14 +43,19 @@ class Run:
         self.gradebook = self.out / "grades.csv"
         self.feedback = self.out / "fb"
 
-    def __call__(self, robodyn, *paths, extra=(), code=0):
+    def __call__(self, robodyn, *paths, extra=(), code=None):
+        """``code`` 2 expects unusable arguments; otherwise the exit code is 1 exactly when
+        the report has errors (something could not be used) and 0 when it has none."""
         before = _tree(self.root)
         result = robodyn("check", *(str(p) for p in (paths or [self.answers])), "--key", str(KEY),
                          "--gradebook", str(self.gradebook), "--feedback", str(self.feedback),
                          "--format", "json", "--jobs", "2", *extra)
-        assert_clean_error(result, code=code)
-        if code:
+        if code == 2:
+            assert_clean_error(result, code=2)
             return result, None
+        assert "Traceback" not in result.stderr, result.stderr[-2000:]
+        reported = json.loads(result.stdout)["errors"]
+        assert result.returncode == (1 if reported else 0), (result.returncode, reported)
         new = _tree(self.root) - before
         assert all(p == "out" or p.startswith("out/") for p in new), new   # only the outputs
         assert not [p for p in _tree(self.out) if ".tmp" in p or ".old" in p]
