@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any, Mapping
 
+from robodyn.solvers.pickling import reduce_frozen
+
 __all__ = ["Step", "Note", "Solution", "section"]
 
 
@@ -40,6 +42,8 @@ class Step:
         object.__setattr__(self, "labels", _frozen(self.labels))
         object.__setattr__(self, "data", _frozen(self.data))
         object.__setattr__(self, "forms", tuple(self.forms))
+
+    __reduce__ = reduce_frozen   # MappingProxyType does not pickle
 
     @property
     def result(self) -> Any:
@@ -69,6 +73,8 @@ class Note:
     def __post_init__(self) -> None:
         object.__setattr__(self, "data", _frozen(self.data))
 
+    __reduce__ = reduce_frozen   # MappingProxyType does not pickle
+
 
 @dataclass(frozen=True)
 class Solution:
@@ -89,3 +95,5 @@ class Solution:
         object.__setattr__(self, "numeric", _frozen(self.numeric))
         object.__setattr__(self, "steps", tuple(self.steps))
         object.__setattr__(self, "notes", tuple(self.notes))
+
+    __reduce__ = reduce_frozen   # MappingProxyType does not pickle

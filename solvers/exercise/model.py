@@ -13,6 +13,8 @@ from typing import Literal, Mapping, Union
 
 import sympy as sp
 
+from robodyn.solvers.pickling import reduce_frozen
+
 __all__ = [
     "Text", "ConceptProblem", "Frame", "Region", "Body", "Quantity", "BodyProblem",
     "Link", "Tool", "Robot", "RobotProblem", "Exercise", "Problem",
@@ -99,6 +101,8 @@ class Body:
     def __post_init__(self) -> None:
         object.__setattr__(self, "dimensions", MappingProxyType(dict(self.dimensions)))
 
+    __reduce__ = reduce_frozen   # MappingProxyType does not pickle
+
 
 @dataclass(frozen=True)
 class Quantity:
@@ -120,6 +124,8 @@ class BodyProblem:
     def __post_init__(self) -> None:
         object.__setattr__(self, "values", MappingProxyType(dict(self.values)))
         object.__setattr__(self, "units", MappingProxyType(dict(self.units)))
+
+    __reduce__ = reduce_frozen   # MappingProxyType does not pickle
 
 
 @dataclass(frozen=True)
@@ -194,6 +200,8 @@ class RobotProblem:
     def __post_init__(self) -> None:
         object.__setattr__(self, "values", MappingProxyType(dict(self.values)))
 
+    __reduce__ = reduce_frozen   # MappingProxyType does not pickle
+
 
 Problem = Union[ConceptProblem, BodyProblem, RobotProblem]
 
@@ -210,6 +218,8 @@ class Grading:
     def __post_init__(self) -> None:
         object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
         object.__setattr__(self, "depends", MappingProxyType(dict(self.depends)))
+
+    __reduce__ = reduce_frozen   # MappingProxyType does not pickle
 
 
 @dataclass(frozen=True)
@@ -230,3 +240,5 @@ class Exercise:
     def __post_init__(self) -> None:
         object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
         object.__setattr__(self, "symbols", MappingProxyType(dict(self.symbols)))
+
+    __reduce__ = reduce_frozen   # MappingProxyType does not pickle
