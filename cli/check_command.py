@@ -20,7 +20,7 @@ import typer
 
 from robodyn.solvers.errors import ExerciseError
 
-from .common import DEFAULT_TIMEOUT, Language, Timeout, exit_on_error
+from .common import DEFAULT_TIMEOUT, Language, NoCache, Timeout, exit_on_error
 
 __all__ = ["register"]
 
@@ -46,6 +46,7 @@ def register(app: typer.Typer) -> None:
         jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", min=1, help="Processes checking files at once (default: the number of CPUs).")] = None,
         lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the feedback.")] = Language.es,
         timeout: Timeout = DEFAULT_TIMEOUT,
+        no_cache: NoCache = False,
     ) -> None:
         """Check students' answers: a verdict per item, feedback naming the mistake, a gradebook."""
         from robodyn.solvers.checking import (
@@ -65,7 +66,7 @@ def register(app: typer.Typer) -> None:
                                     hint="answer files are .yaml with 'student:' or .csv")
             inputs = [*files, *key_files(key)]
             check_outputs(gradebook, feedback, inputs)
-            keys = load_keys(key)
+            keys = load_keys(key, cache=not no_cache)
             if not keys:
                 raise ExerciseError(None, "no exercise files found in " + ", ".join(map(str, key)),
                                     hint="--key takes exercise .yaml files or folders of them")

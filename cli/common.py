@@ -12,7 +12,7 @@ import typer
 
 from robodyn.solvers.errors import RobodynError
 
-__all__ = ["exit_on_error", "USAGE_ERROR", "Language", "Timeout", "DEFAULT_TIMEOUT", "MAX_TIMEOUT"]
+__all__ = ["exit_on_error", "USAGE_ERROR", "Language", "Timeout", "DEFAULT_TIMEOUT", "MAX_TIMEOUT", "NoCache"]
 
 USAGE_ERROR = 2
 F = TypeVar("F", bound=Callable[..., Any])
@@ -36,6 +36,11 @@ Timeout = Annotated[float, typer.Option(
     "--timeout", callback=_checked_timeout,
     help="Seconds the whole command may take (0: no limit); past it, one message names the "
          "stage that was running and the exit code is 3.")]
+
+
+NoCache = Annotated[bool, typer.Option(
+    "--no-cache",
+    help="Neither read nor write the cache of solved exercises (see docs/cli.md, Cache).")]
 
 
 class Language(str, Enum):

@@ -17,10 +17,10 @@ import typer
 from robodyn.solvers.errors import RobodynError
 from robodyn.solvers.exercise.loader import load_exercise
 from robodyn.solvers.serialize import solution_to_data
-from robodyn.solvers.solve import solve as solve_exercise
+from robodyn.solvers.solution_cache import cached_solve
 from robodyn.solvers.time_limit import command_time_limit, stage
 
-from .common import DEFAULT_TIMEOUT, USAGE_ERROR, Language, Timeout, exit_on_error
+from .common import DEFAULT_TIMEOUT, USAGE_ERROR, Language, NoCache, Timeout, exit_on_error
 
 app = typer.Typer(
     name="robodyn",
@@ -53,10 +53,12 @@ def solve(
     lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the prose.")] = Language.es,
     form: Annotated[Form, typer.Option("--form", help="Robots' dynamic model: readable (as a teacher writes it), cse (temporaries, then results) or auto (cse beyond 4 joints).")] = Form.auto,
     timeout: Timeout = DEFAULT_TIMEOUT,
+    no_cache: NoCache = False,
 ) -> None:
     """Solve one exercise and print its results with every intermediate step."""
     with command_time_limit(timeout):
-        solution = solve_exercise(load_exercise(file), form=form.value)   # each names its stage
+        solution = cached_solve(load_exercise(file), form=form.value,   # each names its stage
+                                cache=not no_cache)
         if format is SolveFormat.json:
             text = json.dumps(solution_to_data(solution), ensure_ascii=False, indent=2, allow_nan=False)
         else:

@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from robodyn.cli.common import DEFAULT_TIMEOUT, Language, Timeout, exit_on_error
+from robodyn.cli.common import DEFAULT_TIMEOUT, Language, NoCache, Timeout, exit_on_error
 from robodyn.solvers.errors import OutputError
 from robodyn.solvers.output_files import check_output_path
 from robodyn.solvers.time_limit import command_time_limit, stage
@@ -47,15 +47,15 @@ def protected_inputs(paths: list[Path], files: list[Path]) -> list[Path]:
     return [*files, *(path for path in paths if not path.is_dir()), *neighbours]
 
 
-def _solve_all(files: list[Path], form: str = "auto"):
+def _solve_all(files: list[Path], form: str = "auto", cache: bool = True):
     from robodyn.solvers.exercise.loader import load_exercise
-    from robodyn.solvers.solve import solve
+    from robodyn.solvers.solution_cache import cached_solve
 
-    # load_exercise and solve name their own stages ("loading <file>", "solving <id>")
+    # load_exercise and cached_solve name their own stages ("loading <file>", "solving <id>")
     exercises = sorted((load_exercise(file) for file in files),
                        key=lambda e: (e.number is None, e.number or 0, str(e.id)))
     if not sys.stderr.isatty() or len(exercises) < 2:
-        return [solve(e, form=form) for e in exercises]
+        return [cached_solve(e, form=form, cache=cache) for e in exercises]
     from rich.markup import escape
     from rich.progress import Progress
 
@@ -67,7 +67,7 @@ def _solve_all(files: list[Path], form: str = "auto"):
         for exercise in exercises:
             # an id is text from the file: never rich markup (links, blinking, a crash)
             progress.update(task, description=f"solving {escape(printable(str(exercise.id)))}")
-            solutions.append(solve(exercise, form=form))
+            solutions.append(cached_solve(exercise, form=form, cache=cache))
             progress.advance(task)
     return solutions
 
@@ -90,6 +90,7 @@ def register(app: typer.Typer) -> None:
         form: Annotated[str, typer.Option("--form", help="Robots' dynamic model: readable, cse "
                                           "(temporaries, then results) or auto (cse beyond 4 joints).")] = "auto",
         timeout: Timeout = DEFAULT_TIMEOUT,
+        no_cache: NoCache = False,
     ) -> None:
         from robodyn.templates.rendering import FORMATS, render_document
 
@@ -105,7 +106,7 @@ def register(app: typer.Typer) -> None:
             inputs = protected_inputs(paths, files)
             if out is not None:
                 check_output_path(out, protect=inputs)
-            solutions = _solve_all(files, form)
+            solutions = _solve_all(files, form, cache=not no_cache)
             with stage(f"rendering {fmt}"):
                 result = render_document(solutions, fmt, lang.value, title=title,
                                          with_solutions=not no_solutions, out=out, protect=inputs)

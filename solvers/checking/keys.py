@@ -133,10 +133,11 @@ def key_files(paths: Iterable[str | Path]) -> list[Path]:
     return exercise_files(paths, recursive=True, hint="--key takes exercise files or folders of them")
 
 
-def load_keys(paths: Iterable[str | Path]) -> dict[str, AnswerKey]:
-    """Load and solve every exercise once; an unreadable key raises ExerciseError."""
+def load_keys(paths: Iterable[str | Path], cache: bool = True) -> dict[str, AnswerKey]:
+    """Load and solve every exercise once (from the solution cache unless ``cache`` is
+    False); an unreadable key raises ExerciseError."""
     from robodyn.solvers.exercise.loader import load_exercise
-    from robodyn.solvers.solve import solve
+    from robodyn.solvers.solution_cache import cached_solve
     keys: dict[str, AnswerKey] = {}
     sources: dict[str, Path] = {}
     for path in key_files(paths):
@@ -145,6 +146,6 @@ def load_keys(paths: Iterable[str | Path]) -> dict[str, AnswerKey]:
             raise ExerciseError("id", f"the exercise id {exercise.id!r} is also used by "
                                       f"{sources[exercise.id]}", file=str(path),
                                 hint="each key needs its own id")
-        keys[exercise.id] = build_key(exercise, solve(exercise))   # solve() names its stage
+        keys[exercise.id] = build_key(exercise, cached_solve(exercise, cache=cache))   # names its stage
         sources[exercise.id] = path
     return keys
