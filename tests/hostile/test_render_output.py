@@ -92,12 +92,13 @@ def test_html_shows_math_it_cannot_read_as_text(tmp_path, robodyn):
 
 def test_render_timeout_names_the_stage(robodyn):
     result = robodyn("render", str(ROBOTS / "panda.yaml"), "--form", "readable",
-                     "--format", "md", "--timeout", "1")
+                     "--format", "md", "--timeout", "1", "--no-cache")   # never served solved
     assert_clean_error(result, code=3, says="time limit of 1 s reached while solving robot-panda")
 
 
 def test_solve_timeout_names_the_stage(robodyn):
-    result = robodyn("solve", str(ROBOTS / "panda.yaml"), "--form", "readable", "--timeout", "1")
+    result = robodyn("solve", str(ROBOTS / "panda.yaml"), "--form", "readable", "--timeout", "1",
+                     "--no-cache")
     assert_clean_error(result, code=3, says="time limit of 1 s reached while solving robot-panda")
 
 
