@@ -43,7 +43,8 @@ from robodyn.solvers.exercise.model import Exercise
 from robodyn.solvers.steps import Solution
 from robodyn.solvers.time_limit import stage
 
-__all__ = ["cached_solve", "cache_folder", "entry_key", "code_fingerprint",
+__all__ = ["cached_solve", "stored_solution", "store_solution", "cache_folder", "entry_key",
+           "code_fingerprint", "fingerprint",
            "MAX_ENTRY_BYTES", "MAX_TOTAL_BYTES", "CACHE_DIR_ENV", "DEBUG_ENV"]
 
 CACHE_DIR_ENV = "ROBODYN_CACHE_DIR"
@@ -73,21 +74,25 @@ def cache_folder() -> Path:
 
 @functools.lru_cache(maxsize=None)
 def code_fingerprint() -> str:
-    """SHA-256 over robodyn's solver code and data (every file of the ``solvers`` package
-    but compiled ones) and the step formulas (``templates/formulas``); once per process."""
+    """The :func:`fingerprint` of robodyn's solver code and data (every file of the
+    ``solvers`` package) and of the step formulas (``templates/formulas``); once per process."""
     import robodyn.solvers
     import robodyn.templates
 
-    roots = [("solvers", Path(robodyn.solvers.__file__).parent),
-             ("formulas", Path(robodyn.templates.__file__).parent / "formulas")]
+    return fingerprint({"solvers": Path(robodyn.solvers.__file__).parent,
+                        "formulas": Path(robodyn.templates.__file__).parent / "formulas"})
+
+
+def fingerprint(roots: dict[str, Path]) -> str:
+    """SHA-256 over the names and contents of every file under each root (compiled files and
+    ``__pycache__`` left out), so editing any byte of them changes it."""
     digest = hashlib.sha256()
-    for name, root in roots:
+    for name, root in sorted(roots.items()):
         files = sorted(path for path in root.rglob("*")
-                       if "__pycache__" not in path.parts and path.suffix not in (".pyc", ".pyo")
-                       and path.is_file())
+                       if "__pycache__" not in path.relative_to(root).parts
+                       and path.suffix not in (".pyc", ".pyo") and path.is_file())
         for path in files:
-            relative = path.relative_to(root).as_posix()
-            digest.update(f"{name}/{relative}\0".encode())
+            digest.update(f"{name}/{path.relative_to(root).as_posix()}\0".encode())
             digest.update(hashlib.sha256(path.read_bytes()).digest())
     return digest.hexdigest()
 
@@ -131,6 +136,20 @@ def cached_solve(exercise: Exercise, *, form: str = "auto", cache: bool = True,
         if entry is not None:
             entry.write(solution)
         return solution
+
+
+def stored_solution(exercise: Exercise, *, form: str = "auto",
+                    folder: str | Path | None = None) -> Solution | None:
+    """The cached solution of ``exercise`` (with ``exercise`` in it), or None."""
+    entry = _Entry.find(exercise, form, folder)
+    return entry.read(exercise) if entry is not None else None
+
+
+def store_solution(exercise: Exercise, solution: Solution, *, form: str = "auto",
+                   folder: str | Path | None = None) -> bool:
+    """Store ``solution`` as the solution of ``exercise``; False when it was not stored."""
+    entry = _Entry.find(exercise, form, folder)
+    return entry is not None and entry.write(solution)
 
 
 def _debug(message: str) -> None:
@@ -185,8 +204,9 @@ class _Entry:
         _debug(f"hit {self.label} ({self.path.name})")
         return dataclasses.replace(solution, exercise=exercise)
 
-    def write(self, solution: Solution) -> None:
-        """Store ``solution`` (never an error: a cache that cannot be written is skipped)."""
+    def write(self, solution: Solution) -> bool:
+        """Store ``solution``; False when it was not (never an error: a cache that cannot
+        be written is skipped)."""
         from robodyn.solvers.output_files import write_atomic
         from robodyn.solvers.pickling import dumps
 
@@ -195,14 +215,19 @@ class _Entry:
             if len(payload) > MAX_ENTRY_BYTES:
                 _debug(f"not stored {self.label}: {len(payload)} bytes is more than "
                        f"{MAX_ENTRY_BYTES} bytes")
-                return
+                return False
             folder = self.path.parent
             _own_folder(folder)
             write_atomic(self.path, _encode(self.key, payload))
             _debug(f"stored {self.label} ({self.path.name})")
-            _prune(folder, keep=self.path)
         except Exception as error:   # unwritable, full disk, a solution that does not pickle
             _debug(f"not stored {self.label}: {error}")
+            return False
+        try:
+            _prune(folder, keep=self.path)
+        except OSError as error:
+            _debug(f"not pruned: {error}")
+        return True
 
 
 # ------------------------------------------------------------------------------ entries
