@@ -54,5 +54,5 @@ def test_solving_a_key_is_a_named_stage_of_the_command_time_limit(monkeypatch):
         return real(exercise, form)
 
     monkeypatch.setattr(solving, "_dispatch", spy)
-    keys = load_keys([EXERCISES / "u05-e09.yaml"])
+    keys = load_keys([EXERCISES / "u05-e09.yaml"], cache=False)   # solved, not read from the cache
     assert seen == ["solving u05-e09"] and set(keys) == {"u05-e09"}
