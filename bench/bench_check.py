@@ -1,17 +1,31 @@
-"""Benchmark of `robodyn check`: 300 answer files × 20 items, the way a class hands them in.
+"""Benchmark of `robodyn check`: whole commands with and without the solution cache, and
+300 answer files × 20 items, the way a class hands them in.
 
-Generates the files in a temporary folder from robodyn's own keys of the seed's exercises
-8, 9 and 10, with realistic variations per item (right in plain syntax, right in LaTeX,
-right with decimals, and wrong: a term missing, a sign, a factor 2, l3 for L3), then times
-the batch with 1 and with N processes and prints a table. Not a test: nothing is asserted.
+First table (``--part commands``): ``robodyn check exercises/unidad05/source-answers.yaml
+--key exercises/unidad05`` as whole processes, CPU (user + system, of the process and its
+workers) and wall time, the median of ``--runs`` runs of each: cold (an empty cache
+folder, so all 11 keys are solved and stored), warm (the same folder again: every key from
+the cache) and, as the peer in the same run, ``--no-cache`` (what every run cost before
+the cache). Each run has a ``ROBODYN_CACHE_DIR`` of its own; the user's cache is untouched.
 
-    .venv/bin/python bench/bench_check.py [--files 300] [--jobs 2]
+Second table (``--part batch``): generates the files in a temporary folder from robodyn's
+own keys of the seed's exercises 8, 9 and 10, with realistic variations per item (right in
+plain syntax, right in LaTeX, right with decimals, and wrong: a term missing, a sign, a
+factor 2, l3 for L3), then times the batch with 1 and with N processes. Not a test:
+nothing is asserted.
+
+    .venv/bin/python bench/bench_check.py [--part all|commands|batch] [--runs 3] [--files 300] [--jobs 2]
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import random
+import resource
+import statistics
+import subprocess
+import sys
 import tempfile
 import time
 from collections import Counter
@@ -24,7 +38,8 @@ from robodyn.solvers.checking import check_batch, load_keys
 from robodyn.solvers.checking.targets import resolve
 from robodyn.templates.notation import latex
 
-EXERCISES = Path(__file__).resolve().parent.parent / "exercises" / "unidad05"
+ROOT = Path(__file__).resolve().parent.parent
+EXERCISES = ROOT / "exercises" / "unidad05"
 ITEMS = {
     "u05-e10": ["tau.1", "tau.2", "tau.3", "M", "M.1.1", "M.1.2", "M.2.2", "M.3.3", "C", "C.1.2",
                 "G", "G.2"],
@@ -100,33 +115,86 @@ def generate(folder: Path, keys, files: int, seed: int = 2016) -> Counter:
     return styles
 
 
+def timed_command(args: list[str], cache_dir: Path) -> tuple[float, float]:
+    """CPU seconds (user + system of the process and its children) and wall seconds of
+    ``robodyn ARGS`` run as a process of its own with ``cache_dir`` as its cache."""
+    command = [sys.executable, "-c", "from robodyn.cli.main import main; main()", *args]
+    env = {**os.environ, "ROBODYN_CACHE_DIR": str(cache_dir)}
+    env.pop("ROBODYN_CACHE_DEBUG", None)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    completed = subprocess.run(command, cwd=ROOT, env=env, stdout=subprocess.DEVNULL,
+                               stderr=subprocess.PIPE, text=True)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if completed.returncode != 0:
+        raise SystemExit(f"robodyn {' '.join(args)} failed:\n{completed.stderr}")
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return cpu, wall
+
+
+def command_rows(runs: int) -> list[tuple[str, str, str]]:
+    """Cold, warm and --no-cache runs of one check, interleaved so they share the machine."""
+    args = ["check", "exercises/unidad05/source-answers.yaml", "--key", "exercises/unidad05"]
+    times: dict[str, list[tuple[float, float]]] = {"cold": [], "warm": [], "no-cache": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        for run in range(runs):
+            cache_dir = Path(tmp) / f"run{run}"
+            times["cold"].append(timed_command(args, cache_dir))         # empty folder: solves, stores
+            times["warm"].append(timed_command(args, cache_dir))         # the same folder: hits
+            times["no-cache"].append(timed_command([*args, "--no-cache"], cache_dir))
+    targets = {"cold": "target < 15 s", "warm": "target < 3 s", "no-cache": "peer: solves every key"}
+    rows = []
+    for name, measured in times.items():
+        cpu = statistics.median(c for c, _ in measured)
+        wall = statistics.median(w for _, w in measured)
+        rows.append((f"robodyn check source-answers --key unidad05, {name}",
+                     f"{wall:.2f} s", f"CPU {cpu:.2f} s; median of {runs}; {targets[name]}"))
+    return rows
+
+
+def batch_rows(files: int, jobs: int) -> list[tuple[str, str, str]]:
+    start = time.perf_counter()
+    keys = load_keys([EXERCISES / f"{name}.yaml" for name in ITEMS], cache=False)
+    solve_seconds = time.perf_counter() - start
+    rows = [("solve 3 keys (once, no cache)", f"{solve_seconds:.2f} s", "")]
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        styles = generate(folder, keys, files)
+        items = sum(styles.values())
+        for n in sorted({1, jobs}):
+            start = time.perf_counter()
+            report = check_batch([folder], keys, jobs=n)
+            seconds = time.perf_counter() - start
+            verdicts = Counter(item.verdict for s in report.students for item in s.items)
+            rows.append((f"check {files} files × {items // files} items, --jobs {n}",
+                         f"{seconds:.2f} s", f"{items / seconds:.0f} items/s; " +
+                         ", ".join(f"{v} {verdicts[v]}" for v in ("correct", "partial", "incorrect", "invalid"))))
+    rows.append(("answer styles", "", ", ".join(f"{k} {v}" for k, v in sorted(styles.items()))))
+    return rows
+
+
+def print_table(rows: list[tuple[str, str, str]]) -> None:
+    width = max(len(r[0]) for r in rows)
+    print(f"{'task'.ljust(width)}  {'wall':>9}  notes")
+    for task, seconds, notes in rows:
+        print(f"{task.ljust(width)}  {seconds:>9}  {notes}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--part", choices=("all", "commands", "batch"), default="all")
+    parser.add_argument("--runs", type=int, default=3, help="runs of each command (the median is shown)")
     parser.add_argument("--files", type=int, default=300)
     parser.add_argument("--jobs", type=int, default=2)
     args = parser.parse_args()
 
-    start = time.perf_counter()
-    keys = load_keys([EXERCISES / f"{name}.yaml" for name in ITEMS])
-    solve_seconds = time.perf_counter() - start
-    rows = [("solve 3 keys (once)", f"{solve_seconds:.2f} s", "")]
-    with tempfile.TemporaryDirectory() as tmp:
-        folder = Path(tmp)
-        styles = generate(folder, keys, args.files)
-        items = sum(styles.values())
-        for jobs in sorted({1, args.jobs}):
-            start = time.perf_counter()
-            report = check_batch([folder], keys, jobs=jobs)
-            seconds = time.perf_counter() - start
-            verdicts = Counter(item.verdict for s in report.students for item in s.items)
-            rows.append((f"check {args.files} files × {items // args.files} items, --jobs {jobs}",
-                         f"{seconds:.2f} s", f"{items / seconds:.0f} items/s; " +
-                         ", ".join(f"{v} {verdicts[v]}" for v in ("correct", "partial", "incorrect", "invalid"))))
-    rows.append(("answer styles", "", ", ".join(f"{k} {v}" for k, v in sorted(styles.items()))))
-    width = max(len(r[0]) for r in rows)
-    print(f"{'task'.ljust(width)}  {'time':>9}  notes")
-    for task, seconds, notes in rows:
-        print(f"{task.ljust(width)}  {seconds:>9}  {notes}")
+    if args.part in ("all", "commands"):
+        print_table(command_rows(args.runs))
+    if args.part == "all":
+        print()
+    if args.part in ("all", "batch"):
+        print_table(batch_rows(args.files, args.jobs))
 
 
 if __name__ == "__main__":

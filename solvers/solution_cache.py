@@ -49,7 +49,7 @@ __all__ = ["cached_solve", "stored_solution", "store_solution", "cache_folder", 
 
 CACHE_DIR_ENV = "ROBODYN_CACHE_DIR"
 DEBUG_ENV = "ROBODYN_CACHE_DEBUG"
-MAX_ENTRY_BYTES = 64 << 20     # a bigger solution is not stored (the Panda's is ~0.3 MiB)
+MAX_ENTRY_BYTES = 64 << 20     # a bigger solution is not stored (those in exercises/ are < 1 MiB)
 MAX_TOTAL_BYTES = 256 << 20    # beyond it, the entries used least recently are removed
 FORMAT = 1                     # of an entry; a new layout gets a new number
 _MAGIC = b"robodyn solution cache\n"
