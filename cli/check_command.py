@@ -21,7 +21,7 @@ import typer
 
 from robodyn.solvers.errors import ExerciseError
 
-from .common import DEFAULT_TIMEOUT, Language, Timeout, exit_on_error
+from .common import DEFAULT_TIMEOUT, Language, NoCache, Timeout, exit_on_error
 
 __all__ = ["register"]
 
@@ -50,6 +50,7 @@ def register(app: typer.Typer) -> None:
         jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", min=1, help="Processes checking files at once (default: the number of CPUs).")] = None,
         lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the feedback.")] = Language.es,
         timeout: Timeout = DEFAULT_TIMEOUT,
+        no_cache: NoCache = False,
     ) -> None:
         """Check students' answers: a verdict per item, feedback naming the mistake, a gradebook.
 
@@ -76,7 +77,7 @@ def register(app: typer.Typer) -> None:
             formats = _feedback_formats(feedback_format, FEEDBACK_FORMATS)
             check_outputs(gradebook, feedback, inputs, feedback_suffixes=[f".{f}" for f in formats],
                           class_report=class_report)
-            keys = load_keys(key)
+            keys = load_keys(key, cache=not no_cache)
             if not keys:
                 raise ExerciseError(None, "no exercise files found in " + ", ".join(map(str, key)),
                                     hint="--key takes exercise .yaml files or folders of them")
