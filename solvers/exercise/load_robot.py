@@ -1,9 +1,11 @@
-"""Loading of a robot exercise: the DH table's links, gravity, tool, tool wrench, values.
+"""Loading of a robot exercise: the DH table's links, gravity, tool, tool wrench, values, state.
 
 Called by :func:`robodyn.solvers.exercise.loader.load_exercise` once the top-level keys and
 ``want`` are read (dynamics needs every link's mass, com and inertia). Angles are converted
-to radians exactly; DH lengths, masses, centres of mass and principal inertias are marked
-positive, joint variables never.
+to radians exactly; DH lengths, masses, centres of mass, principal inertias and the drive
+coefficients are marked positive, joint variables never. A link's physical data are read
+and checked by :mod:`~robodyn.solvers.exercise.link_data`, the numbers (``values`` with
+units, ``state``) by :mod:`~robodyn.solvers.exercise.robot_values`.
 """
 
 from __future__ import annotations
@@ -14,13 +16,16 @@ import sympy as sp
 
 from robodyn.solvers.exercise import model as m
 from robodyn.solvers.exercise.field_reader import FieldReader
+from robodyn.solvers.exercise.link_data import link_friction, link_inertia, link_mass, link_motor
+from robodyn.solvers.exercise.robot_values import robot_state, robot_values
 
 if TYPE_CHECKING:
     from robodyn.solvers.exercise.loader import SymbolRoles
 
 __all__ = ["robot_problem"]
 
-_LINK_KEYS = ("joint", "q", "alpha", "a", "d", "theta", "offset", "mass", "com", "inertia")
+_LINK_KEYS = ("joint", "q", "alpha", "a", "d", "theta", "offset", "mass", "com", "inertia",
+              "friction", "motor")
 
 
 def robot_problem(r: FieldReader, roles: SymbolRoles, want: tuple[str, ...]) -> m.RobotProblem:
@@ -29,8 +34,9 @@ def robot_problem(r: FieldReader, roles: SymbolRoles, want: tuple[str, ...]) -> 
         raise r.error((), "missing key 'robot'", hint="describe the robot: convention, links")
     robot = _robot(r, roles, needs_dynamics=bool(set(want) - {"kinematics", "jacobians"}))
     method = r.string(("method",), m.METHODS) if r.has(("method",)) else "newton-euler"
-    values = _robot_values(r, robot) if r.has(("values",)) else {}
-    return m.RobotProblem(robot=robot, method=method, want=want, values=values)
+    values = robot_values(r, robot) if r.has(("values",)) else {}
+    state = robot_state(r, robot, values) if r.has(("state",)) else None
+    return m.RobotProblem(robot=robot, method=method, want=want, values=values, state=state)
 
 
 def _robot(r: FieldReader, roles: SymbolRoles, needs_dynamics: bool) -> m.Robot:
@@ -112,29 +118,18 @@ def _link(r: FieldReader, p: tuple, index: int, angles: str, roles: SymbolRoles,
         if needs_dynamics and key not in row:
             raise r.error(p, f"missing key '{key}'",
                           hint="dynamics needs mass, com and inertia of every link")
-    mass = r.expression(p + ("mass",)) if "mass" in row else zero
+    mass = link_mass(r, p + ("mass",)) if "mass" in row else zero
     com = r.vector(p + ("com",)) if "com" in row else sp.ImmutableMatrix([0, 0, 0])
-    inertia = _inertia(r, p + ("inertia",)) if "inertia" in row else sp.ImmutableMatrix(sp.zeros(3))
+    inertia = link_inertia(r, p + ("inertia",)) if "inertia" in row else sp.ImmutableMatrix(sp.zeros(3))
+    friction = link_friction(r, p + ("friction",)) if "friction" in row else None
+    motor = link_motor(r, p + ("motor",)) if "motor" in row else None
     roles.mark_positive(mass, *com, *inertia.diagonal())
+    if friction is not None:
+        roles.mark_positive(friction.viscous, friction.coulomb)
+    if motor is not None:
+        roles.mark_positive(motor.inertia, motor.ratio)
     return m.Link(joint=joint, q=q, alpha=alpha, a=a, d=d, theta=theta, offset=offset, mass=mass,
-                  com=com, inertia=inertia)
-
-
-def _inertia(r: FieldReader, p: tuple) -> sp.ImmutableMatrix:
-    value = r.get(p)
-    hint = "give 3 values [Ixx, Iyy, Izz], 6 values [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] or a 3x3 matrix"
-    if isinstance(value, list) and value and all(isinstance(v, list) for v in value):
-        tensor = r.matrix(p)
-        if tensor != tensor.T:
-            raise r.error(p, "an inertia tensor must be symmetric", hint=hint)
-        return tensor
-    if not isinstance(value, list) or len(value) not in (3, 6):
-        raise r.error(p, "wrong shape for an inertia", hint=hint)
-    entries = [r.expression(p + (i,)) for i in range(len(value))]
-    if len(entries) == 3:
-        return sp.ImmutableMatrix(sp.diag(*entries))
-    xx, yy, zz, xy, xz, yz = entries
-    return sp.ImmutableMatrix([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+                  com=com, inertia=inertia, friction=friction, motor=motor)
 
 
 def _tool(r: FieldReader, p: tuple, angles: str) -> m.Tool:
@@ -146,36 +141,3 @@ def _tool(r: FieldReader, p: tuple, angles: str) -> m.Tool:
         d=r.expression(p + ("d",)) if r.has(p + ("d",)) else zero,
         theta=_angle(r, p + ("theta",), angles) if r.has(p + ("theta",)) else zero,
     )
-
-
-def _robot_values(r: FieldReader, robot: m.Robot) -> dict[sp.Symbol, sp.Expr]:
-    p = ("values",)
-    values = r.get(p)
-    if not isinstance(values, dict):
-        raise r.error(p, "expected a mapping symbol: number", hint="e.g. values: {L1: 0.5, m1: 2}")
-    known = set()
-    for link in robot.links:
-        for part in (link.alpha, link.a, link.d, link.theta, link.mass, link.com, link.inertia):
-            known |= {s.name for s in part.free_symbols}
-    for part in (robot.gravity, robot.tool_force, robot.tool_moment):
-        known |= {s.name for s in part.free_symbols}
-    if robot.tool:
-        for part in (robot.tool.alpha, robot.tool.a, robot.tool.d, robot.tool.theta):
-            known |= {s.name for s in part.free_symbols}
-    known -= {link.q.name for link in robot.links}
-    result = {}
-    for name in values:
-        vp = p + (name,)
-        if str(name) not in known:
-            raise r.error(vp, f"no parameter '{name}' in this robot",
-                          hint=f"parameters: {', '.join(sorted(known)) or 'none'} (joint variables stay symbolic)")
-        value = r.expression(vp)
-        if value.free_symbols:
-            raise r.error(vp, "a value must be a number", hint="e.g. 0.5 or 9.81")
-        symbol = r.symbol(str(name))
-        if symbol.is_positive and value.is_negative:
-            raise r.error(vp, f"{name} = {value} is negative, but {name} is taken as positive "
-                              "(a mass, a length or a principal inertia)",
-                          hint="give 0 or a positive number, or write the sign into the DH table")
-        result[symbol] = value
-    return result

@@ -15,7 +15,7 @@ import sympy as sp
 
 __all__ = [
     "Text", "ConceptProblem", "Frame", "Region", "Body", "Quantity", "BodyProblem",
-    "Link", "Tool", "Robot", "RobotProblem", "Exercise", "Problem",
+    "Link", "Friction", "Motor", "Tool", "Robot", "RobotState", "RobotProblem", "Exercise", "Problem",
     "SHAPES", "BODY_WANTS", "ROBOT_WANTS", "METHODS", "Grading", "PARTIAL_CREDITS",
     "FOLLOW_THROUGH_RELATIONS",
 ]
@@ -40,7 +40,7 @@ FOLLOW_THROUGH_RELATIONS: Mapping[str, Mapping[str, tuple[str, ...]]] = MappingP
         "lagrangian": ("kinetic_energy", "potential_energy"),
         "C": ("M",),
         "Mdot": ("M",),
-        "tau": ("M", "C", "G"),
+        "tau": ("M", "C", "G"),   # + the key's tool_wrench_torque, friction, M_motor q̈
     }),
 })
 
@@ -123,6 +123,23 @@ class BodyProblem:
 
 
 @dataclass(frozen=True)
+class Friction:
+    """Joint friction τ_f = b q̇ + f_c sgn(q̇): ``viscous`` b, ``coulomb`` f_c (both ≥ 0)."""
+
+    viscous: sp.Expr = sp.S.Zero
+    coulomb: sp.Expr = sp.S.Zero
+
+
+@dataclass(frozen=True)
+class Motor:
+    """A joint's drive: rotor ``inertia`` I_m and gear ``ratio`` n (rotor turns per joint
+    turn); the rotor adds n² I_m (the armature) to M_ii."""
+
+    inertia: sp.Expr
+    ratio: sp.Expr = sp.S.One
+
+
+@dataclass(frozen=True)
 class Link:
     """One row of the DH table, with the link's inertial data.
 
@@ -130,7 +147,8 @@ class Link:
     prismatic one ``d = q + offset``. In the modified convention ``alpha`` and ``a`` are
     Craig's alpha_{i-1}, a_{i-1}; in the standard one they are alpha_i, a_i.
     ``com`` is the centre of mass in the link's own frame; ``inertia`` is the 3x3 tensor
-    about the centre of mass with axes parallel to the link frame.
+    about the centre of mass with axes parallel to the link frame (zero for a point mass).
+    ``friction`` and ``motor`` are the drive-train terms of joint i (None: none).
     """
 
     joint: Literal["revolute", "prismatic"]
@@ -143,6 +161,8 @@ class Link:
     mass: sp.Expr
     com: sp.ImmutableMatrix
     inertia: sp.ImmutableMatrix
+    friction: Friction | None = None
+    motor: Motor | None = None
 
     @property
     def qd(self) -> sp.Symbol:
@@ -183,13 +203,38 @@ class Robot:
     def qdd(self) -> tuple[sp.Symbol, ...]:
         return tuple(link.qdd for link in self.links)
 
+    @property
+    def has_wrench(self) -> bool:
+        return any(e != 0 for e in (*self.tool_force, *self.tool_moment))
+
+    @property
+    def has_friction(self) -> bool:
+        return any(link.friction is not None for link in self.links)
+
+    @property
+    def has_motor(self) -> bool:
+        return any(link.motor is not None for link in self.links)
+
+
+@dataclass(frozen=True)
+class RobotState:
+    """A joint state in SI (radians or metres, per second, per second squared), exact."""
+
+    q: tuple[sp.Expr, ...]
+    qd: tuple[sp.Expr, ...]
+    qdd: tuple[sp.Expr, ...]
+
 
 @dataclass(frozen=True)
 class RobotProblem:
+    """``values`` are SI (exact) whatever unit the file wrote; ``state`` needs every
+    parameter fixed by ``values``."""
+
     robot: Robot
     method: Literal["newton-euler", "euler-lagrange", "both"] = "newton-euler"
     want: tuple[str, ...] = ROBOT_WANTS
     values: Mapping[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    state: RobotState | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "values", MappingProxyType(dict(self.values)))

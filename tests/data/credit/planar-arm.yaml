@@ -10,7 +10,7 @@ robot:
   convention: standard
   gravity: [0, 0, -g]
   links:
-    - {joint: revolute, q: theta1, alpha: 0, a: l1, d: 0, mass: m1, com: [0, 0, 0], inertia: [0, 0, 0]}
-    - {joint: revolute, q: theta2, alpha: 0, a: l2, d: 0, mass: m2, com: [0, 0, 0], inertia: [0, 0, 0]}
+    - {joint: revolute, q: theta1, alpha: 0, a: l1, d: 0, mass: m1, com: [0, 0, 0], inertia: 0}
+    - {joint: revolute, q: theta2, alpha: 0, a: l2, d: 0, mass: m2, com: [0, 0, 0], inertia: 0}
 method: euler-lagrange
 want: [dynamics, matrices]
