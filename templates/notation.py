@@ -173,6 +173,11 @@ class LatexPrinter(_SympyLatexPrinter):
     def _print_sin(self, expr, exp=None):
         return self._trig(expr, "s", exp)
 
+    def _print_sign(self, expr, exp=None):
+        """sgn, as textbooks write the sign of a velocity (Coulomb friction)."""
+        tex = r"\operatorname{sgn}{\left(%s \right)}" % self._print(expr.args[0])
+        return tex if exp is None else r"%s^{%s}" % (tex, exp)
+
     # -- products in textbook order -----------------------------------------------------
     def _factor_tex(self, factor) -> str:
         if precedence_traditional(factor) < PRECEDENCE["Mul"]:
@@ -316,6 +321,13 @@ class UnicodePrinter(_SympyPrettyPrinter):
 
     def _print_sin(self, e):
         return self._trig(e, "s")
+
+    def _print_sign(self, e):
+        name = prettyForm("sgn")
+        args = prettyForm(*self._print(e.args[0]).parens())
+        form = prettyForm(*name.right(args), binding=prettyForm.FUNC)
+        form.prettyFunc, form.prettyArgs = name, args
+        return form
 
     def _print_Float(self, e):
         return prettyForm(format_number(e, times="·", power="10^%d"))

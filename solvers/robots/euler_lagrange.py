@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from robodyn.solvers.unevaluated import plus, times
-from robodyn.solvers.robots.dh import rotation, translation
-from robodyn.solvers.robots.kinematics import Kinematics, angular_jacobian
+from robodyn.solvers.robots.drive import tool_wrench_torque
+from robodyn.solvers.robots.kinematics import Kinematics
 from robodyn.solvers.robots.symbols import grouping_symbols
 from robodyn.solvers.exercise.model import Robot
 from robodyn.solvers.robots.simplify import readable, readable_matrix
@@ -47,17 +47,6 @@ class EulerLagrange:
     lagrangian: sp.Expr
     tau: sp.ImmutableMatrix
     steps: tuple[Step, ...]
-
-
-def _tool_wrench_torque(robot: Robot, kin: Kinematics) -> sp.ImmutableMatrix | None:
-    """J_eᵀ (f, n) in the base frame: the torques that hold the tool wrench, or None."""
-    if not any(robot.tool_force) and not any(robot.tool_moment):
-        return None
-    Te = kin.T0[-1]
-    Re, pe = rotation(Te), translation(Te)
-    Jv = pe.jacobian(sp.Matrix(robot.q))
-    Jw = angular_jacobian(robot, kin.axes0, len(robot.links) - 1)
-    return sp.ImmutableMatrix(Jv.T * (Re * robot.tool_force) + Jw.T * (Re * robot.tool_moment))
 
 
 def _tidier(robot: Robot):
@@ -129,7 +118,8 @@ def lagrange_equations(robot: Robot, kin: Kinematics, found: Energies,
     M, U = found.M, found.potential_energy
     qd_vec = sp.ImmutableMatrix(qd)
     steps = [section("el.equations")]
-    wrench = _tool_wrench_torque(robot, kin)
+    wrench = tool_wrench_torque(robot, kin)
+    wrench = tidy(wrench) if wrench is not None else None
     tool = "e" if robot.tool is not None else str(n + 1)
     if wrench is not None:
         steps.append(Step("el.tool_wrench", {"e": tool}, (wrench,)))

@@ -1,12 +1,15 @@
-"""The matrix form M(q) q̈ + C(q, q̇) q̇ + G(q) = τ, and the skew-symmetry of Ṁ - 2C.
+"""The matrix form M(q) q̈ + C(q, q̇) q̇ + G(q) (+ J_eᵀ w) = τ, and the skew-symmetry of Ṁ - 2C.
 
-In: τ (Nx1, linear in q̈ and quadratic in q̇) and optionally M (e.g. from the Jacobians).
+In: the links' τ (Nx1, linear in q̈ and quadratic in q̇, with the tool wrench's torques
+J_eᵀ w when there is one), that J_eᵀ w, and optionally M (e.g. from the Jacobians).
 This is the matrix form of the equations of motion (the module was ``factorization.py``).
 
 Out: :class:`Factorization` -- M (∂τ/∂q̈ when not given), C by Christoffel symbols
-C_kj = Σ_i ½ (∂M_kj/∂q_i + ∂M_ki/∂q_j - ∂M_ij/∂q_k) q̇_i, G = τ(q, 0, 0) (gravity and the
-tool wrench), Ṁ, Ṁ - 2C and whether it is skew-symmetric (proved exactly with
-:func:`~robodyn.solvers.robots.simplify.vanishes`), with their Steps.
+C_kj = Σ_i ½ (∂M_kj/∂q_i + ∂M_ki/∂q_j - ∂M_ij/∂q_k) q̇_i, G = τ(q, 0, 0) with w = 0
+(gravity alone: the wrench term is its own result), Ṁ, Ṁ - 2C and whether it is
+skew-symmetric (proved exactly with :func:`~robodyn.solvers.robots.simplify.vanishes`),
+with their Steps. The model's formula names every extra term the robot has (rotor
+inertias, friction: :mod:`~robodyn.solvers.robots.drive`).
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from robodyn.solvers.exercise.model import Robot
+from robodyn.solvers.robots.drive import model_key
 from robodyn.solvers.robots.simplify import readable_matrix, vanishes
 from robodyn.solvers.steps import Step, section
 
@@ -53,8 +57,10 @@ def christoffel_C(M: sp.MatrixBase, q, qd) -> sp.ImmutableMatrix:
 
 
 def factorize(robot: Robot, tau: sp.MatrixBase, M: sp.MatrixBase | None = None,
-              grouping=(), matrices: bool = True, skew_symmetry: bool = True) -> Factorization:
-    """M, C, G, Ṁ, Ṁ - 2C of ``robot`` given its τ (and M if already known), in readable form.
+              grouping=(), matrices: bool = True, skew_symmetry: bool = True,
+              wrench: sp.MatrixBase | None = None) -> Factorization:
+    """M, C, G, Ṁ, Ṁ - 2C of ``robot`` given its links' τ (and M if already known), in
+    readable form; ``wrench`` (J_eᵀ w, part of ``tau``) is kept out of G.
 
     ``matrices`` records the steps of M, C and G; ``skew_symmetry`` computes Ṁ and Ṁ - 2C,
     decides the skew-symmetry and records those steps (else the three are None).
@@ -66,11 +72,12 @@ def factorize(robot: Robot, tau: sp.MatrixBase, M: sp.MatrixBase | None = None,
 
     M = tidy(M if M is not None else mass_matrix_from_tau(tau, qdd))
     at_rest = {s: 0 for s in (*qd, *qdd)}
-    G = tidy(sp.ImmutableMatrix(tau).xreplace(at_rest))
+    rest = sp.ImmutableMatrix(tau).xreplace(at_rest)
+    G = tidy(rest - wrench if wrench is not None else rest)
     C = tidy(christoffel_C(M, q, qd))
     steps = [section("fact")]
     if matrices:
-        steps += [Step("fact.model", {}, ()), Step("fact.M", {}, (M,)), Step("fact.C", {}, (C,)),
+        steps += [Step(model_key(robot, "fact.model"), {}, ()), Step("fact.M", {}, (M,)), Step("fact.C", {}, (C,)),
                   Step("fact.G", {}, (G,))]
     Mdot = S = skew = None
     if skew_symmetry:

@@ -4,9 +4,13 @@ In: an :class:`~robodyn.solvers.exercise.model.Exercise` whose problem is a ``Ro
 Out: a :class:`~robodyn.solvers.steps.Solution` whose ``results`` hold what ``want`` asks
 for (keys of the JSON contract plus extras: ``T``, ``T0``, ``com0``, ``Jv``, ``Jw``,
 ``Jw_link``, ``kinetic_energy``, ``potential_energy``, ``lagrangian``, ``tau``, ``M``,
-``C``, ``G``, ``Mdot``, ``Mdot_minus_2C``, ``skew_symmetric``, ``methods_agree``), frame
-dicts keyed "1".."N" and "e"; ``numeric`` the same with ``values`` substituted; ``steps``
-in the source document's order; ``notes`` (methods agree, skew-symmetry).
+``C``, ``G``, ``tool_wrench_torque``, ``M_motor``, ``friction``, ``Mdot``,
+``Mdot_minus_2C``, ``skew_symmetric``, ``methods_agree``), frame dicts keyed "1".."N" and
+"e"; ``numeric`` the same with ``values`` substituted (and, with a ``state``, in numbers
+there); ``steps`` in the source document's order; ``notes`` (methods agree, skew-symmetry).
+
+τ = (M + M_motor) q̈ + C q̇ + G + friction + tool_wrench_torque: ``M`` is the links' inertia
+matrix and ``G`` gravity alone (:mod:`~robodyn.solvers.robots.drive`).
 """
 
 from __future__ import annotations
@@ -17,10 +21,13 @@ from typing import Protocol
 import sympy as sp
 
 from robodyn.solvers.exercise.model import Exercise, RobotProblem
+from robodyn.solvers.robots.drive import drive_steps, drive_torque, friction_torque, motor_matrix, \
+    tool_wrench_torque
 from robodyn.solvers.robots.euler_lagrange import energies, lagrange_equations
 from robodyn.solvers.robots.kinematics import forward_kinematics, kinematics_steps
 from robodyn.solvers.robots.matrix_form import factorize
 from robodyn.solvers.robots.newton_euler import newton_euler
+from robodyn.solvers.robots.numbers import at_state, state_mapping, state_steps
 from robodyn.solvers.robots.simplify import readable, readable_matrix, vanishes
 from robodyn.solvers.robots.symbols import by_name, grouping_symbols, substitute
 from robodyn.solvers.steps import Note, Solution, Step
@@ -94,8 +101,14 @@ def solve_robot(exercise: Exercise, form: str = "auto") -> Solution:
              if use_el or check or wanted.energies else None)
     el_tau, el_steps = (lagrange_equations(robot, kin, found, detailed=detailed)
                         if found is not None and wanted.tau else (None, ()))
+    grouping = grouping_symbols(robot)
+    wrench = tool_wrench_torque(robot, kin) if wanted.tau else None
+    wrench = readable_matrix(wrench, robot.qd, robot.qdd, grouping) if wrench is not None else None
     if use_ne:
         steps += ne.steps
+        if wrench is not None:
+            tool = "e" if robot.tool is not None else str(n + 1)
+            steps.append(Step("ne.tool_wrench", {"e": tool}, (wrench,)))
     if use_el or wanted.energies:
         steps += found.steps
     if use_el:
@@ -106,16 +119,23 @@ def solve_robot(exercise: Exercise, form: str = "auto") -> Solution:
         results["lagrangian"] = found.lagrangian
 
     if wanted.tau:
-        tau = ne.tau if use_ne else el_tau
+        links_tau = ne.tau if use_ne else el_tau
+        extra = drive_torque(robot)
+        tau = links_tau if extra is None else readable_matrix(links_tau + extra, robot.qd,
+                                                              robot.qdd, grouping)
+        steps += drive_steps(robot, links_tau, tau if wanted.dynamics else None,
+                             lambda x: readable_matrix(x, robot.qd, robot.qdd, grouping))
         if wanted.dynamics:
             results["tau"] = tau
+        results.update(_extra_terms(robot, wrench))
         if ne is not None and el_tau is not None:
             agree = all(vanishes(a - b) for a, b in zip(ne.tau, el_tau))
             results["methods_agree"] = agree
             notes.append(Note("note.methods_agree" if agree else "note.methods_differ"))
         if wanted.matrices or wanted.skew_symmetry:
-            fact = factorize(robot, tau, found.M if use_el else None, grouping_symbols(robot),
-                             matrices=wanted.matrices, skew_symmetry=wanted.skew_symmetry)
+            fact = factorize(robot, links_tau, found.M if use_el else None, grouping,
+                             matrices=wanted.matrices, skew_symmetry=wanted.skew_symmetry,
+                             wrench=wrench)
             steps += fact.steps
             if wanted.matrices:
                 results.update(M=fact.M, C=fact.C, G=fact.G)
@@ -125,8 +145,23 @@ def solve_robot(exercise: Exercise, form: str = "auto") -> Solution:
                 notes.append(Note("note.skew_symmetric" if fact.skew_symmetric
                                   else "note.not_skew_symmetric"))
 
-    numeric = _numeric(results, problem.values, robot) if problem.values else {}
-    return Solution(exercise, results, tuple(steps), numeric, tuple(notes))
+    numeric, numeric_steps = _numbers(problem, results)
+    return Solution(exercise, results, tuple(steps + numeric_steps), numeric, tuple(notes))
+
+
+def _extra_terms(robot, wrench) -> dict:
+    """The terms of τ beyond M q̈ + C q̇ + G that this robot has, as results."""
+    found = {"tool_wrench_torque": wrench, "M_motor": motor_matrix(robot),
+             "friction": friction_torque(robot)}
+    return {key: value for key, value in found.items() if value is not None}
+
+
+def _numbers(problem: RobotProblem, results: dict) -> tuple[dict, list]:
+    """``numeric`` (values put in; at the state, all numbers) and the numeric steps."""
+    if problem.state is not None:
+        numeric = at_state(results, state_mapping(problem.robot, problem.values, problem.state))
+        return numeric, state_steps(problem.robot, problem.state, numeric)
+    return (_numeric(results, problem.values, problem.robot) if problem.values else {}), []
 
 
 def _kinematics_results(kin, kinematics: bool, jacobians: bool) -> dict:
@@ -152,11 +187,20 @@ def _solve_cse(exercise: Exercise, robot, wanted: Wanted) -> Solution:
         kin = forward_kinematics(robot)
         steps += kinematics_steps(robot, kin, jacobians=False, detailed=False)
         results.update(_kinematics_results(kin, kinematics=True, jacobians=False))
-    dynamic, dynamic_steps, notes, numeric = cse_results(robot, exercise.problem.values,
+    problem = exercise.problem
+    dynamic, dynamic_steps, notes, numeric = cse_results(robot, problem.values,
                                                          tau=wanted.dynamics,
                                                          matrices=wanted.matrices)
     results.update(dynamic)
-    return Solution(exercise, results, tuple(steps + dynamic_steps), numeric, tuple(notes))
+    if wanted.tau:
+        results.update(_extra_terms(robot, dynamic.get("tool_wrench_torque")))
+    numeric_steps = []
+    if problem.state is not None:
+        named = state_mapping(robot, problem.values, problem.state)
+        numeric = at_state({**results, **numeric}, named)
+        numeric_steps = state_steps(robot, problem.state, numeric)
+    return Solution(exercise, results, tuple(steps + dynamic_steps + numeric_steps), numeric,
+                    tuple(notes))
 
 
 def _numeric(results: dict, values, robot) -> dict:

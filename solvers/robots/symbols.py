@@ -15,7 +15,7 @@ different objects with the same name). Out:
 
 from __future__ import annotations
 
-from dataclasses import fields, replace
+from dataclasses import fields, is_dataclass, replace
 from typing import Mapping
 
 import sympy as sp
@@ -31,12 +31,17 @@ def _symbols(part) -> set:
 
 
 def robot_symbols(robot: Robot) -> set[sp.Symbol]:
-    """Every symbol of ``robot``: q, q̇, q̈, DH rows, tool, masses, centres, inertias, g, wrench."""
+    """Every symbol of ``robot``: q, q̇, q̈, DH rows, tool, masses, centres, inertias, g,
+    wrench, friction and motor coefficients."""
     symbols = set(robot.q) | set(robot.qd) | set(robot.qdd)
     symbols |= _symbols(robot.gravity) | _symbols(robot.tool_force) | _symbols(robot.tool_moment)
     for link in robot.links:
         for part in (link.alpha, link.a, link.d, link.theta, link.mass, link.com, link.inertia):
             symbols |= _symbols(part)
+        for drive in (link.friction, link.motor):
+            if drive is not None:
+                for f in fields(drive):
+                    symbols |= _symbols(getattr(drive, f.name))
     if robot.tool is not None:
         for part in (robot.tool.alpha, robot.tool.a, robot.tool.d, robot.tool.theta):
             symbols |= _symbols(part)
@@ -86,6 +91,10 @@ def substituted_robot(robot: Robot, values: Mapping[sp.Symbol, sp.Expr]) -> Robo
     named = by_name(exact_values(values))
 
     def put(x):
+        if x is None:
+            return None
+        if is_dataclass(x):   # a link's friction or motor
+            return replace(x, **{f.name: put(getattr(x, f.name)) for f in fields(x)})
         if isinstance(x, (int, float)):   # a Python number in a hand-built model
             x = sp.Integer(x) if isinstance(x, int) else sp.Float(x)
         x = exact(x)

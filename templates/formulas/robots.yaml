@@ -87,6 +87,9 @@ ne.inward.tau.prismatic:
   rhs: '(\mathbf{f}_{<<i>>}^{<<i>>})^T \mathbf{z}_{<<i>>}^{<<i>>}'
 ne.result:
   lhs: '\boldsymbol{\tau}'
+ne.tool_wrench:
+  lhs: 'J_{<<e>>}^T(\mathbf{q}) \mathbf{w}'
+  rhs: 'J_{<<e>>}^T \begin{pmatrix} \mathbf{f}_{<<e>>}^{0} \\ \mathbf{n}_{<<e>>}^{0} \end{pmatrix}'
 
 # --- Newton-Euler, standard DH (Luh-Walker-Paul; frame i at the far end of link i) -------
 ne.std.outward.omega.revolute:
@@ -173,6 +176,27 @@ el.result:
 fact.model:
   lhs: 'M(\mathbf{q}) \ddot{\mathbf{q}} + C(\mathbf{q}, \dot{\mathbf{q}}) \dot{\mathbf{q}} + G(\mathbf{q})'
   rhs: '\boldsymbol{\Gamma}'
+fact.model.motor:
+  lhs: 'M(\mathbf{q}) \ddot{\mathbf{q}} + C(\mathbf{q}, \dot{\mathbf{q}}) \dot{\mathbf{q}} + G(\mathbf{q}) + M_m \ddot{\mathbf{q}}'
+  rhs: '\boldsymbol{\Gamma}'
+fact.model.friction:
+  lhs: 'M(\mathbf{q}) \ddot{\mathbf{q}} + C(\mathbf{q}, \dot{\mathbf{q}}) \dot{\mathbf{q}} + G(\mathbf{q}) + \boldsymbol{\tau}_f(\dot{\mathbf{q}})'
+  rhs: '\boldsymbol{\Gamma}'
+fact.model.wrench:
+  lhs: 'M(\mathbf{q}) \ddot{\mathbf{q}} + C(\mathbf{q}, \dot{\mathbf{q}}) \dot{\mathbf{q}} + G(\mathbf{q}) + J_e^T(\mathbf{q}) \mathbf{w}'
+  rhs: '\boldsymbol{\Gamma}'
+fact.model.motor_friction:
+  lhs: 'M(\mathbf{q}) \ddot{\mathbf{q}} + C(\mathbf{q}, \dot{\mathbf{q}}) \dot{\mathbf{q}} + G(\mathbf{q}) + M_m \ddot{\mathbf{q}} + \boldsymbol{\tau}_f(\dot{\mathbf{q}})'
+  rhs: '\boldsymbol{\Gamma}'
+fact.model.motor_wrench:
+  lhs: 'M(\mathbf{q}) \ddot{\mathbf{q}} + C(\mathbf{q}, \dot{\mathbf{q}}) \dot{\mathbf{q}} + G(\mathbf{q}) + M_m \ddot{\mathbf{q}} + J_e^T(\mathbf{q}) \mathbf{w}'
+  rhs: '\boldsymbol{\Gamma}'
+fact.model.friction_wrench:
+  lhs: 'M(\mathbf{q}) \ddot{\mathbf{q}} + C(\mathbf{q}, \dot{\mathbf{q}}) \dot{\mathbf{q}} + G(\mathbf{q}) + \boldsymbol{\tau}_f(\dot{\mathbf{q}}) + J_e^T(\mathbf{q}) \mathbf{w}'
+  rhs: '\boldsymbol{\Gamma}'
+fact.model.motor_friction_wrench:
+  lhs: 'M(\mathbf{q}) \ddot{\mathbf{q}} + C(\mathbf{q}, \dot{\mathbf{q}}) \dot{\mathbf{q}} + G(\mathbf{q}) + M_m \ddot{\mathbf{q}} + \boldsymbol{\tau}_f(\dot{\mathbf{q}}) + J_e^T(\mathbf{q}) \mathbf{w}'
+  rhs: '\boldsymbol{\Gamma}'
 fact.M:
   lhs: 'M(\mathbf{q})'
   rhs: '\frac{\partial \boldsymbol{\tau}}{\partial \ddot{\mathbf{q}}}'
@@ -194,6 +218,45 @@ fact.skew.fails:
   lhs: '(\dot{M} - 2C)^T'
   rhs: '\neq -(\dot{M} - 2C)'
 
+# --- drive train (solvers/robots/drive.py) ---------------------------------------------------
+drive.motor:
+  lhs: 'M_m'
+  rhs: '\operatorname{diag}\left( n_i^2 I_{m_i} \right)'
+drive.friction:
+  lhs: '\boldsymbol{\tau}_f(\dot{\mathbf{q}})'
+  rhs: '\left( b_i \dot{q}_i + f_{c_i} \operatorname{sgn}(\dot{q}_i) \right)_i'
+drive.tau.motor:
+  lhs: '\boldsymbol{\tau}'
+  rhs: '\boldsymbol{\tau}_{\mathrm{links}} + M_m \ddot{\mathbf{q}}'
+drive.tau.friction:
+  lhs: '\boldsymbol{\tau}'
+  rhs: '\boldsymbol{\tau}_{\mathrm{links}} + \boldsymbol{\tau}_f(\dot{\mathbf{q}})'
+drive.tau.motor_friction:
+  lhs: '\boldsymbol{\tau}'
+  rhs: '\boldsymbol{\tau}_{\mathrm{links}} + M_m \ddot{\mathbf{q}} + \boldsymbol{\tau}_f(\dot{\mathbf{q}})'
+
+# --- numbers at the exercise's state (solvers/robots/numbers.py) ---------------------------
+robot.numeric.state.q:
+  lhs: '\mathbf{q}'
+robot.numeric.state.qd:
+  lhs: '\dot{\mathbf{q}}'
+robot.numeric.state.qdd:
+  lhs: '\ddot{\mathbf{q}}'
+robot.numeric.M:
+  lhs: 'M(\mathbf{q})'
+robot.numeric.M_motor:
+  lhs: 'M_m'
+robot.numeric.C:
+  lhs: 'C(\mathbf{q}, \dot{\mathbf{q}})'
+robot.numeric.G:
+  lhs: 'G(\mathbf{q})'
+robot.numeric.friction:
+  lhs: '\boldsymbol{\tau}_f(\dot{\mathbf{q}})'
+robot.numeric.tool_wrench_torque:
+  lhs: 'J_e^T(\mathbf{q}) \mathbf{w}'
+robot.numeric.tau:
+  lhs: '\boldsymbol{\tau}'
+
 # --- CSE form (solvers/cse_solution.py): an entry of each output ---------------------------
 fast.block.tau:
   entry: '\tau_{<<i>>}'
@@ -203,3 +266,5 @@ fast.block.C:
   entry: 'C_{<<i>><<j>>}'
 fast.block.G:
   entry: 'G_{<<i>>}'
+fast.block.tool_wrench_torque:
+  entry: '(J_e^T \mathbf{w})_{<<i>>}'

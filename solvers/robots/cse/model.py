@@ -18,8 +18,11 @@ How:
   (α_{i-1}, a_{i-1}, d_i, θ_i); link data are carried from frame i into frame i' by
   TransX(a_i) RotX(α_i). One recursion then serves both conventions.
 - M column j is Newton-Euler with q̇ = 0, no gravity and q̈ = e_j (only rows i ≥ j are
-  computed; M is symmetric). G is τ(q, 0, 0) with gravity and the tool wrench, as in
-  :mod:`robodyn.solvers.robots.matrix_form`, so τ = M q̈ + C q̇ + G.
+  computed; M is symmetric). G is τ(q, 0, 0) with gravity alone and the tool wrench's
+  torques J_eᵀ w are their own block (the recursion with nothing but the wrench), as in
+  :mod:`robodyn.solvers.robots.matrix_form`; the drive train's M_m q̈ + τ_f
+  (:mod:`robodyn.solvers.robots.drive`) is added to τ, so
+  τ = (M + M_m) q̈ + C q̇ + G + τ_f + J_eᵀ w.
 - C is the Christoffel matrix, by the polarised recursion: the velocity torques are
   V(q̇) = Σ_jk Γ_ijk q̇_j q̇_k with Γ_ijk (Christoffel symbols of the first kind) symmetric
   in j, k, so C(q, q̇) e_j = Σ_k Γ_ijk q̇_k = B(q̇, e_j), the symmetric bilinear form with
@@ -38,6 +41,7 @@ import sympy as sp
 from robodyn.solvers.exercise.model import Robot
 from robodyn.solvers.robots.cse.program import ZERO3, CSEBlock, Program
 from robodyn.solvers.robots.cse.recursion import Chain
+from robodyn.solvers.robots.drive import drive_torque
 from robodyn.solvers.robots.symbols import robot_symbols, substituted_robot
 
 __all__ = ["CSEModel", "CSEBlock", "fast_model", "fast_tau"]
@@ -56,6 +60,7 @@ class CSEModel:
     M: CSEBlock
     C: CSEBlock
     G: CSEBlock
+    tool_wrench_torque: CSEBlock | None = None   # J_eᵀ w; None without a wrench
 
     @property
     def n(self) -> int:
@@ -79,10 +84,16 @@ def _prepared(robot: Robot, values) -> tuple[Robot, Chain, tuple, bool]:
 
 
 def fast_tau(robot: Robot, values: Mapping[sp.Symbol, sp.Expr] = MappingProxyType({})) -> CSEBlock:
-    """τ(q, q̇, q̈) alone (gravity and tool wrench included), as one CSE block."""
+    """τ(q, q̇, q̈) alone (gravity, tool wrench and drive train included), as one CSE block."""
     robot, chain, minus_g, has_wrench = _prepared(robot, values)
-    tau = chain.rne(robot.qd, None, robot.qdd, minus_g, has_wrench)
+    tau = _with_drive(robot, chain.rne(robot.qd, None, robot.qdd, minus_g, has_wrench))
     return chain.program.block(sp.Matrix(tau))
+
+
+def _with_drive(robot: Robot, tau: list) -> list:
+    """τ of the links plus the drive train's M_m q̈ + τ_f (rotor inertias, friction)."""
+    extra = drive_torque(robot)
+    return tau if extra is None else [t + e for t, e in zip(tau, extra)]
 
 
 def fast_model(robot: Robot, values: Mapping[sp.Symbol, sp.Expr] = MappingProxyType({})) -> CSEModel:
@@ -94,8 +105,9 @@ def fast_model(robot: Robot, values: Mapping[sp.Symbol, sp.Expr] = MappingProxyT
     inputs = set(q) | set(qd) | set(qdd)
     zeros = [sp.S.Zero] * n
 
-    tau = chain.rne(qd, None, qdd, minus_g, has_wrench)
-    G = chain.rne(zeros, None, zeros, minus_g, has_wrench)
+    tau = _with_drive(robot, chain.rne(qd, None, qdd, minus_g, has_wrench))
+    G = chain.rne(zeros, None, zeros, minus_g, False)
+    wrench = chain.rne(zeros, None, zeros, ZERO3, True) if has_wrench else None
     M = sp.zeros(n, n)
     for j in range(n):
         unit = [sp.S.One if i == j else sp.S.Zero for i in range(n)]
@@ -108,7 +120,8 @@ def fast_model(robot: Robot, values: Mapping[sp.Symbol, sp.Expr] = MappingProxyT
         C[:, j] = sp.Matrix(chain.rne(qd, unit, zeros, ZERO3, False))
     blocks = [program.block(sp.Matrix(tau)), program.block(M), program.block(C),
               program.block(sp.Matrix(G))]
-    free = set().union(*(block.symbols_read() for block in blocks))
+    wrench_block = program.block(sp.Matrix(wrench)) if wrench is not None else None
+    free = set().union(*(block.symbols_read() for block in blocks + [wrench_block] if block))
     parameters = tuple(sorted((s for s in free - inputs if not program.is_temp(s)),
                               key=lambda s: s.name))
-    return CSEModel(q, qd, qdd, parameters, *blocks)
+    return CSEModel(q, qd, qdd, parameters, *blocks, tool_wrench_torque=wrench_block)

@@ -1,7 +1,7 @@
 """The CSE form of a robot's dynamic model, for robots too big to read expanded.
 
-In: a robot exercise. Out: the results ``tau``, ``M``, ``C`` (Christoffel), ``G`` (nested
-expressions, exact), ``cse`` ({quantity: {"temporaries": [(name, expr)], "outputs": matrix}})
+In: a robot exercise. Out: the results ``tau``, ``M``, ``C`` (Christoffel), ``G`` (gravity
+alone), ``tool_wrench_torque`` (J_eᵀ w, with a tool wrench) (nested expressions, exact), ``cse`` ({quantity: {"temporaries": [(name, expr)], "outputs": matrix}})
 and the steps that show the temporaries, then the outputs, as SYMORO and SymPyBotics print
 them. The model comes from :func:`robodyn.solvers.robots.cse.model.fast_model`.
 """
@@ -25,6 +25,8 @@ def cse_results(robot: Robot, values, tau: bool, matrices: bool
                 ) -> tuple[dict, list[Step], list[Note], dict]:
     """(results, steps, notes, numeric) of the CSE form: τ if ``tau``, M, C, G if ``matrices``."""
     quantities = [q for q in QUANTITIES if (tau if q == "tau" else matrices)]
+    if robot.has_wrench and (tau or matrices):
+        quantities.append("tool_wrench_torque")
     symbolic = fast_model(robot)
     results: dict = {}
     steps: list[Step] = [section("fast.cse")]
