@@ -318,8 +318,17 @@ def _mdot(key: AnswerKey, frame, values) -> Any:
 
 
 def _torques(key: AnswerKey, frame, values) -> Any:
+    """τ = M q̈ + C q̇ + G + J_eᵀ w + M_m q̈ + τ_f, the extra terms the key's own."""
     qd, qdd = sp.ImmutableMatrix(key.qd), sp.ImmutableMatrix(key.qdd)
-    return sp.ImmutableMatrix(values["M"] * qdd + values["C"] * qd + values["G"])
+    tau = values["M"] * qdd + values["C"] * qd + values["G"]
+    extra = key.results
+    if isinstance(extra.get("tool_wrench_torque"), sp.MatrixBase):
+        tau += extra["tool_wrench_torque"]
+    if isinstance(extra.get("M_motor"), sp.MatrixBase):
+        tau += extra["M_motor"] * qdd
+    if isinstance(extra.get("friction"), sp.MatrixBase):
+        tau += extra["friction"]
+    return sp.ImmutableMatrix(tau)
 
 
 _FRAMED = frozenset({"inertia", "center_of_mass_in"})

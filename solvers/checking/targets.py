@@ -20,6 +20,7 @@ from robodyn.solvers.checking.keys import AnswerKey
 __all__ = ["Target", "resolve", "known_items"]
 
 _CONTRACT_RESULTS = frozenset({"mass", "center_of_mass", "inertia_com", "inertia", "tau", "M", "C", "G",
+                               "tool_wrench_torque", "friction", "M_motor",
                                "kinetic_energy", "potential_energy", "numeric"})
 _QUANTITY_OF = {"mass": "mass", "center_of_mass": "length", "center_of_mass_in": "length",
                 "inertia_com": "inertia", "inertia": "inertia"}

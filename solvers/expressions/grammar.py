@@ -24,7 +24,8 @@ from robodyn.solvers.expressions.tokens import (
 __all__ = ["Parser", "FUNCTIONS"]
 
 FUNCTIONS: Mapping[str, Callable[[sp.Basic], sp.Basic]] = MappingProxyType(
-    {"sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "sqrt": sp.sqrt, "exp": sp.exp})
+    {"sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "sqrt": sp.sqrt, "exp": sp.exp,
+     "sign": sp.sign, "sgn": sp.sign})   # sign / sgn: Coulomb friction's sgn(q̇)
 
 
 class Parser(MatrixRules, NameRules, NodeBuilder):

@@ -17,7 +17,7 @@ __all__ = ["NameRules"]
 
 _UNSUPPORTED_FUNCTIONS = frozenset({
     "ln", "log", "asin", "acos", "atan", "arcsin", "arccos", "arctan", "atan2", "sinh",
-    "cosh", "tanh", "sec", "csc", "cot", "abs", "sign", "min", "max"})
+    "cosh", "tanh", "sec", "csc", "cot", "abs", "min", "max"})
 
 
 class NameRules:

@@ -56,7 +56,7 @@ class Token(NamedTuple):
     space: bool   # whitespace right before it (plain ``m (a+b)`` multiplies, ``m(a+b)`` calls)
 
 
-FUNCTION_NAMES = frozenset({"sin", "cos", "tan", "sqrt", "exp"})
+FUNCTION_NAMES = frozenset({"sin", "cos", "tan", "sqrt", "exp", "sign", "sgn"})
 
 _NUMBER = re.compile(r"(?:[0-9]+(?:\.[0-9]+)?|\.[0-9]+)(?:[eE]([+-]?[0-9]+))?")
 SPACE = frozenset(" \t\r\n\f\v")

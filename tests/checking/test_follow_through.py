@@ -166,11 +166,11 @@ want: [energies, dynamics, matrices]
 
 
 @pytest.mark.parametrize("wrench, verdict", [("", "follow_through"),
-                                             ("  tool_wrench: {f: [0, fy, 0]}", "partial")])
-def test_gravity_follows_from_the_potential_energy_only_where_it_is_its_gradient(tmp_path, wrench, verdict):
+                                             ("  tool_wrench: {f: [0, fy, 0]}", "follow_through")])
+def test_gravity_follows_from_the_potential_energy_also_with_a_tool_wrench(tmp_path, wrench, verdict):
     # U = g (m1 l1 s1 + m2 (L1 s1 + l2 s12)); written with l2 for L1 in the second term, the
-    # student's G₁ = g (m1 l1 + m2 l2) c1 + g m2 l2 c12 follows from their U. With a tool
-    # force in G, G is no longer ∂U/∂q and nothing follows from U.
+    # student's G₁ = g (m1 l1 + m2 l2) c1 + g m2 l2 c12 follows from their U. A tool force
+    # is its own term (tool_wrench_torque), not part of G, so G stays ∂U/∂q.
     path = tmp_path / "rr.yaml"
     path.write_text(PLANAR_2R % wrench, encoding="utf-8")
     keys = load_keys([path])

@@ -90,10 +90,13 @@ def test_random_robots_match_pinocchio_tau_M_C_G(dh, tool, wrench, seed):
     np.testing.assert_allclose(tau, inverse_dynamics(dh, q, qd, qdd, tool, wrench), atol=TOLERANCE)
     np.testing.assert_allclose(M, mass_matrix(dh, q), atol=TOLERANCE)
     np.testing.assert_allclose(C, coriolis_matrix(dh, q, qd), atol=TOLERANCE)
-    # G carries gravity and the tool wrench: tau(q, 0, 0).
-    np.testing.assert_allclose(G, inverse_dynamics(dh, q, 0 * q, 0 * q, tool, wrench),
-                               atol=TOLERANCE)
-    np.testing.assert_allclose(M @ qdd + C @ qd + G, tau, atol=TOLERANCE)
+    # G is gravity alone; the tool wrench's torques J_e^T w are their own block.
+    np.testing.assert_allclose(G, inverse_dynamics(dh, q, 0 * q, 0 * q), atol=TOLERANCE)
+    W = np.zeros(dh.n_joints) if model.tool_wrench_torque is None else \
+        evaluate(model.tool_wrench_torque, env).ravel()
+    with_wrench = inverse_dynamics(dh, q, 0 * q, 0 * q, tool, wrench)
+    np.testing.assert_allclose(W, with_wrench - inverse_dynamics(dh, q, 0 * q, 0 * q), atol=TOLERANCE)
+    np.testing.assert_allclose(M @ qdd + C @ qd + G + W, tau, atol=TOLERANCE)
 
 
 def test_christoffel_C_makes_Mdot_minus_2C_skew_for_the_stanford_arm():
