@@ -191,3 +191,20 @@ def test_an_unanswered_middle_result_found_another_way_is_the_keys(unit_keys):
     assert found["inertia.1.1.1"].verdict == "follow_through"
     # the numbers of the key's own I^1 are right as they stand
     assert found["numeric.inertia.1.1.1"].verdict == "correct"
+
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "robots"
+
+
+@pytest.mark.parametrize("name", ["rrr-standard-tool", "rr-drive"])
+def test_tau_follows_from_a_wrong_G_with_the_keys_wrench_motor_and_friction_terms(name):
+    # tau = M qdd + C qd + G + J_e^T w + M_motor qdd + friction: the extra terms are the key's,
+    # so a student whose G lacks a term and whose tau is consistent with it earns follow-through.
+    keys = load_keys([DATA / f"{name}.yaml"])
+    key_id = next(iter(keys))
+    key = keys[key_id]
+    wrong_G = key.results["G"].applyfunc(lambda e: 2 * e)
+    tau = key.results["tau"] + key.results["G"]
+    found = grade(keys, key_id, {"G": str(list(wrong_G)), "tau": str(list(tau))})
+    assert found["tau"].verdict == "follow_through" and found["tau"].departs == "G"
+    assert found["G"].verdict in ("incorrect", "partial")

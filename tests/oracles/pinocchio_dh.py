@@ -40,6 +40,8 @@ __all__ = [
     "link_placements",
     "tool_placement",
     "tool_jacobian",
+    "rnea_with_tool_wrench",
+    "armature_model",
 ]
 
 CONVENTIONS = ("modified", "standard")
@@ -264,3 +266,28 @@ def _local_tool_jacobian(model: pin.Model, data: pin.Data, q: np.ndarray) -> np.
     jacobian = pin.computeFrameJacobian(model, data, q, model.getFrameId(TOOL_FRAME),
                                         pin.ReferenceFrame.LOCAL)
     return _matrix(jacobian, 6, model.nv)
+
+
+def armature_model(robot: DHRobot, armature, tool: Tool | None = None) -> pin.Model:
+    """`build_model` with Pinocchio's rotor inertias: ``model.armature`` (n² I_m per joint),
+    which CRBA adds to the diagonal of M and RNEA to the torques (armature * qdd)."""
+    model = build_model(robot, tool)
+    model.armature = _vector(armature, robot.n_joints, "armature")
+    return model
+
+
+def rnea_with_tool_wrench(robot: DHRobot, q, qd, qdd, tool: Tool | None, f_tool, n_tool,
+                          armature=None) -> np.ndarray:
+    """tau by ``pin.rnea(model, data, q, v, a, fext)``: the environment's reaction -(f, n) to
+    the wrench the tool EXERTS (tool frame), moved to the last joint's frame as fext."""
+    n = robot.n_joints
+    tool = tool if tool is not None else (0.0, 0.0, 0.0, 0.0)
+    model = armature_model(robot, armature if armature is not None else np.zeros(n), tool)
+    frame = model.frames[model.getFrameId(TOOL_FRAME)]
+    fext = pin.StdVec_Force()
+    for _ in range(model.njoints):
+        fext.append(pin.Force.Zero())
+    reaction = pin.Force(-_vector(f_tool, 3, "f"), -_vector(n_tool, 3, "n"))
+    fext[frame.parentJoint] = frame.placement.act(reaction)
+    q, qd, qdd = (_vector(v, n, name) for v, name in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
+    return pin.rnea(model, model.createData(), q, qd, qdd, fext).copy()
