@@ -77,8 +77,9 @@ def factorize(robot: Robot, tau: sp.MatrixBase, M: sp.MatrixBase | None = None,
     C = tidy(christoffel_C(M, q, qd))
     steps = [section("fact")]
     if matrices:
-        steps += [Step(model_key(robot, "fact.model"), {}, ()), Step("fact.M", {}, (M,)), Step("fact.C", {}, (C,)),
-                  Step("fact.G", {}, (G,))]
+        steps += [Step(model_key(robot, "fact.model"), {}, ()), Step("fact.M.links" if robot.has_motor else "fact.M", {}, (M,)),
+                  Step("fact.C", {}, (C,)),
+                  Step("fact.G.wrench" if wrench is not None else "fact.G", {}, (G,))]
     Mdot = S = skew = None
     if skew_symmetry:
         n = len(q)

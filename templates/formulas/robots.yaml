@@ -200,6 +200,12 @@ fact.model.motor_friction_wrench:
 fact.M:
   lhs: 'M(\mathbf{q})'
   rhs: '\frac{\partial \boldsymbol{\tau}}{\partial \ddot{\mathbf{q}}}'
+fact.M.links:
+  lhs: 'M(\mathbf{q})'
+  rhs: '\frac{\partial \boldsymbol{\tau}_{\mathrm{links}}}{\partial \ddot{\mathbf{q}}}'
+fact.G.wrench:
+  lhs: 'G(\mathbf{q})'
+  rhs: '\boldsymbol{\tau}(\mathbf{q}, \mathbf{0}, \mathbf{0}) \big|_{\mathbf{w} = \mathbf{0}}'
 fact.C:
   lhs: 'C(\mathbf{q}, \dot{\mathbf{q}})'
   rhs: '\left( \sum_{i} \frac{1}{2} \left( \frac{\partial M_{kj}}{\partial q_i} + \frac{\partial M_{ki}}{\partial q_j} - \frac{\partial M_{ij}}{\partial q_k} \right) \dot{q}_i \right)_{kj}'

@@ -106,6 +106,8 @@ steps:
   drive.tau.motor: "so the joint torques, with the drive train, are:"
   drive.tau.friction: "so the joint torques, with the drive train, are:"
   drive.tau.motor_friction: "so the joint torques, with the drive train, are:"
+  fact.M.links: "where the inertia matrix of the links (without the rotors, $M_m$) is:"
+  fact.G.wrench: "and the gravity vector, without the end effector's force and moment, is:"
 notes:
   note.methods_agree: "The Newton-Euler and Euler-Lagrange equations give the same result."
   note.methods_differ: "The Newton-Euler and Euler-Lagrange equations disagree: check the robot's data."

@@ -106,6 +106,8 @@ steps:
   drive.tau.motor: "así que los pares articulares, con la transmisión, son:"
   drive.tau.friction: "así que los pares articulares, con la transmisión, son:"
   drive.tau.motor_friction: "así que los pares articulares, con la transmisión, son:"
+  fact.M.links: "donde la matriz de inercia de los eslabones (sin los rotores, $M_m$) es:"
+  fact.G.wrench: "y el vector de gravedad, sin la fuerza ni el momento del efector final, es:"
 notes:
   note.methods_agree: "Las ecuaciones de Newton-Euler y de Euler-Lagrange dan el mismo resultado."
   note.methods_differ: "Las ecuaciones de Newton-Euler y de Euler-Lagrange no dan el mismo resultado: revise los datos del robot."
