@@ -84,7 +84,8 @@ def test_functions_must_be_called_and_known():
     assert parse("sin(theta2)") == sp.sin(theta2)
     assert parse("sqrt(x) + exp(y) + tan(x) + cos (x)") == \
         sp.sqrt(x) + sp.exp(y) + sp.tan(x) + sp.cos(x)
-    assert set(FUNCTIONS) == {"sin", "cos", "tan", "sqrt", "exp"}
+    assert set(FUNCTIONS) == {"sin", "cos", "tan", "sqrt", "exp", "sign", "sgn"}
+    assert parse("sgn(x)") == parse("sign(x)") == sp.sign(x)   # Coulomb friction's sgn(q̇)
     assert "unknown function 'foo'" in error_of("foo(x)").message
     assert "unknown function" in error_of("m(a+b)").message   # plain: name( is a call
     assert error_of("sin x").position == 4

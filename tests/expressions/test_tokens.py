@@ -63,7 +63,7 @@ def test_one_greek_table_serves_lexer_printer_and_terminal():
     # every letter the reader accepts is one the printer can write back
     for letter, name in UNICODE_NAMES.items():
         assert name in GREEK_UNICODE and letter in GREEK_UNICODE.values()
-    assert FUNCTION_NAMES == {"sin", "cos", "tan", "sqrt", "exp"}
+    assert FUNCTION_NAMES == {"sin", "cos", "tan", "sqrt", "exp", "sign", "sgn"}
 
 
 @pytest.mark.parametrize("suffix", ["", "2", "_dot", "2_ddot"])
