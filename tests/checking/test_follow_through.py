@@ -166,11 +166,11 @@ want: [energies, dynamics, matrices]
 
 
 @pytest.mark.parametrize("wrench, verdict", [("", "follow_through"),
-                                             ("  tool_wrench: {f: [0, fy, 0]}", "partial")])
-def test_gravity_follows_from_the_potential_energy_only_where_it_is_its_gradient(tmp_path, wrench, verdict):
+                                             ("  tool_wrench: {f: [0, fy, 0]}", "follow_through")])
+def test_gravity_follows_from_the_potential_energy_also_with_a_tool_wrench(tmp_path, wrench, verdict):
     # U = g (m1 l1 s1 + m2 (L1 s1 + l2 s12)); written with l2 for L1 in the second term, the
-    # student's G₁ = g (m1 l1 + m2 l2) c1 + g m2 l2 c12 follows from their U. With a tool
-    # force in G, G is no longer ∂U/∂q and nothing follows from U.
+    # student's G₁ = g (m1 l1 + m2 l2) c1 + g m2 l2 c12 follows from their U. A tool force
+    # is its own term (tool_wrench_torque), not part of G, so G stays ∂U/∂q.
     path = tmp_path / "rr.yaml"
     path.write_text(PLANAR_2R % wrench, encoding="utf-8")
     keys = load_keys([path])
@@ -191,3 +191,20 @@ def test_an_unanswered_middle_result_found_another_way_is_the_keys(unit_keys):
     assert found["inertia.1.1.1"].verdict == "follow_through"
     # the numbers of the key's own I^1 are right as they stand
     assert found["numeric.inertia.1.1.1"].verdict == "correct"
+
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "robots"
+
+
+@pytest.mark.parametrize("name", ["rrr-standard-tool", "rr-drive"])
+def test_tau_follows_from_a_wrong_G_with_the_keys_wrench_motor_and_friction_terms(name):
+    # tau = M qdd + C qd + G + J_e^T w + M_motor qdd + friction: the extra terms are the key's,
+    # so a student whose G lacks a term and whose tau is consistent with it earns follow-through.
+    keys = load_keys([DATA / f"{name}.yaml"])
+    key_id = next(iter(keys))
+    key = keys[key_id]
+    wrong_G = key.results["G"].applyfunc(lambda e: 2 * e)
+    tau = key.results["tau"] + key.results["G"]
+    found = grade(keys, key_id, {"G": str(list(wrong_G)), "tau": str(list(tau))})
+    assert found["tau"].verdict == "follow_through" and found["tau"].departs == "G"
+    assert found["G"].verdict in ("incorrect", "partial")
