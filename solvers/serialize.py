@@ -2,9 +2,12 @@
 
 Expressions become strings in sympy syntax (``sympy.sympify``-able with the exercise's
 names), matrices nested lists (a column vector a flat list), frames dicts, booleans stay
-booleans. Numeric results are JSON numbers, always finite: a numeric result that overflows
-a double (or is not a number) is an :class:`ExerciseError` naming the exercise file and the
-result, never ``Infinity`` or ``NaN`` in the output.
+booleans. A numeric result whose every entry is a number is JSON numbers (doubles as close
+as a double gets, always finite: a numeric result that overflows a double is an
+:class:`ExerciseError` naming the exercise file and the result, never ``Infinity`` or
+``NaN``); one with an entry that still depends on symbols (a joint variable) is strings in
+every entry, exact, so that a matrix is never numbers and strings mixed. ``numeric_units``
+gives the unit of each number (:mod:`robodyn.solvers.numeric_units`).
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ import sympy as sp
 
 from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise.model import RobotProblem, Text
+from robodyn.solvers.numeric_units import numeric_units
 from robodyn.solvers.steps import Solution
 
 __all__ = ["solution_to_data", "expression_text"]
@@ -40,20 +44,29 @@ def _value(value: Any, numeric: bool, path: tuple) -> Any:
     if isinstance(value, Text):
         return {"es": value.es, "en": value.en}
     if isinstance(value, sp.MatrixBase):
+        numeric = numeric and all(_is_number(entry) for entry in value)
         if value.shape[1] == 1:
             return [_value(v, numeric, path + (i,)) for i, v in enumerate(value)]
         return [[_value(v, numeric, path + (i, j)) for j, v in enumerate(value.row(i))]
                 for i in range(value.rows)]
     if isinstance(value, (list, tuple)):
+        numeric = numeric and all(_is_number(entry) for entry in value)
         return [_value(v, numeric, path + (i,)) for i, v in enumerate(value)]
     if numeric and isinstance(value, sp.Basic) and value.is_number:
-        number = complex(value.evalf(15)) if not value.is_real else float(value.evalf(15))
+        # 17 digits (60 bits) then float(): the double nearest the value, not a 15-digit one
+        number = complex(value.evalf(17)) if not value.is_real else float(value.evalf(17))
         return _finite(number, path)
     if isinstance(value, sp.Basic):
         return expression_text(value)
     if isinstance(value, (float, complex)):
         return _finite(value, path)
     return value
+
+
+def _is_number(entry: Any) -> bool:
+    if isinstance(entry, sp.Basic):
+        return bool(entry.is_number)
+    return isinstance(entry, (int, float, complex)) and not isinstance(entry, bool)
 
 
 def _finite(number: float | complex, path: tuple) -> float | complex:
@@ -82,6 +95,7 @@ def solution_to_data(solution: Solution) -> dict[str, Any]:
     try:
         data["results"] = _value(dict(solution.results), False, ("results",))
         data["numeric"] = _value(dict(solution.numeric), True, ("numeric",))
+        data["numeric_units"] = numeric_units(exercise, solution.numeric)
     except _NotFinite as error:
         raise ExerciseError("values", f"the numeric result {_where(error.path)} is not finite "
                                       "(it overflows a double)", file=str(exercise.source) if exercise.source else None,

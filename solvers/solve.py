@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from robodyn.solvers.exercise.model import BodyProblem, ConceptProblem, Exercise, RobotProblem
 from robodyn.solvers.steps import Solution, Step
 from robodyn.solvers.time_limit import stage
@@ -30,6 +32,8 @@ def _dispatch(exercise: Exercise, form: str) -> Solution:
         from robodyn.solvers.bodies.solver import solve_body
         return solve_body(exercise)
     if isinstance(exercise.problem, RobotProblem):
+        from robodyn.solvers.numeric_units import robot_in_units
         from robodyn.solvers.robots.solver import solve_robot
-        return solve_robot(exercise, form)
+        solution = solve_robot(exercise, form)
+        return replace(solution, numeric=robot_in_units(exercise, solution.numeric))
     raise TypeError(f"no solver for {type(exercise.problem).__name__}")

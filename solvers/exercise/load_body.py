@@ -15,7 +15,8 @@ import sympy as sp
 from robodyn.solvers.errors import ExpressionError
 from robodyn.solvers.exercise import model as m
 from robodyn.solvers.exercise.field_reader import FieldReader
-from robodyn.solvers.expressions.units import DIMENSIONS, parse_quantity, parse_unit
+from robodyn.solvers.exercise.load_units import read_units
+from robodyn.solvers.expressions.units import parse_quantity
 
 if TYPE_CHECKING:
     from robodyn.solvers.exercise.loader import SymbolRoles
@@ -40,7 +41,7 @@ def body_problem(r: FieldReader, roles: SymbolRoles, want: tuple[str, ...]) -> m
         raise r.error((), "missing key 'body'", hint="describe the body: shape, dimensions, mass")
     body = _body(r, roles)
     frames = _frames(r) if r.has(("frames",)) else ()
-    units = _units(r) if r.has(("units",)) else {}
+    units = read_units(r)
     values = _body_values(r, body) if r.has(("values",)) else {}
     return m.BodyProblem(body=body, frames=frames, want=want, values=values,
                          units=units)
@@ -130,22 +131,6 @@ def _check_rotation(r: FieldReader, path: tuple, R: sp.ImmutableMatrix) -> None:
     if sp.simplify(R * R.T - sp.eye(3)) != sp.zeros(3) or sp.simplify(R.det() - 1) != 0:
         raise r.error(path, "is not a rotation matrix (R R^T = 1 and det R = +1)",
                       hint="each row and column is a unit vector; swap a sign to make det R = +1")
-
-
-def _units(r: FieldReader) -> dict[str, str]:
-    p = ("units",)
-    units = r.mapping(p, ("length", "mass"))
-    result = {}
-    for kind in units:
-        text = r.string(p + (kind,))
-        try:
-            _, dimension = parse_unit(text)
-        except ExpressionError as error:
-            raise r.error(p + (kind,), str(error), hint="e.g. length: mm, mass: g") from None
-        if dimension != DIMENSIONS[kind]:
-            raise r.error(p + (kind,), f"'{text}' is not a unit of {kind}")
-        result[kind] = text
-    return result
 
 
 def _body_values(r: FieldReader, body: m.Body) -> dict[sp.Symbol, m.Quantity]:

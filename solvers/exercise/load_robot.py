@@ -14,6 +14,7 @@ import sympy as sp
 
 from robodyn.solvers.exercise import model as m
 from robodyn.solvers.exercise.field_reader import FieldReader
+from robodyn.solvers.exercise.load_units import ROBOT_UNIT_KINDS, read_units
 
 if TYPE_CHECKING:
     from robodyn.solvers.exercise.loader import SymbolRoles
@@ -30,7 +31,8 @@ def robot_problem(r: FieldReader, roles: SymbolRoles, want: tuple[str, ...]) -> 
     robot = _robot(r, roles, needs_dynamics=bool(set(want) - {"kinematics", "jacobians"}))
     method = r.string(("method",), m.METHODS) if r.has(("method",)) else "newton-euler"
     values = _robot_values(r, robot) if r.has(("values",)) else {}
-    return m.RobotProblem(robot=robot, method=method, want=want, values=values)
+    return m.RobotProblem(robot=robot, method=method, want=want, values=values,
+                          units=read_units(r, ROBOT_UNIT_KINDS))
 
 
 def _robot(r: FieldReader, roles: SymbolRoles, needs_dynamics: bool) -> m.Robot:

@@ -36,7 +36,7 @@ _TOP_KEYS = ("id", "number", "title", "statement", "kind") + GRADING_KEYS
 _KIND_KEYS = {
     "concept": ("answer", "keywords"),
     "body": ("body", "frames", "want", "values", "units"),
-    "robot": ("robot", "method", "want", "values"),
+    "robot": ("robot", "method", "want", "values", "units"),
 }
 
 

@@ -190,9 +190,11 @@ class RobotProblem:
     method: Literal["newton-euler", "euler-lagrange", "both"] = "newton-euler"
     want: tuple[str, ...] = ROBOT_WANTS
     values: Mapping[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    units: Mapping[str, str] = field(default_factory=dict)   # {"length": "mm", "torque": "N*mm"}
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "values", MappingProxyType(dict(self.values)))
+        object.__setattr__(self, "units", MappingProxyType(dict(self.units)))
 
 
 Problem = Union[ConceptProblem, BodyProblem, RobotProblem]

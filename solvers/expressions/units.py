@@ -1,7 +1,9 @@
-"""Units of the numeric values of body exercises: ``100 mm``, ``2700 kg/m^3``, ``g*mm^2``.
+"""Units of numeric values and results: ``100 mm``, ``2700 kg/m^3``, ``g*mm^2``, ``N*m``.
 
-A unit is a product of powers of known base units; its dimension is a (mass, length)
-exponent pair. Conversion factors are exact rationals, so ``100 mm`` is exactly 1/10 m.
+A unit is a product of powers of known base units; its dimension is a (mass, length, time,
+angle) exponent tuple. Conversion factors are exact rationals (``deg`` is exactly pi/180
+rad), so ``100 mm`` is exactly 1/10 m. :func:`parse_unit` keeps the (mass, length) pair of
+the body quantities; :func:`unit_dimension` gives the whole tuple.
 
 >>> parse_quantity("100 mm")
 (100, 'mm', 1/10)
@@ -19,30 +21,51 @@ from sympy import Rational
 from robodyn.solvers.errors import ExpressionError
 from robodyn.solvers.expressions.numbers import MAX_MAGNITUDE
 
-__all__ = ["parse_unit", "parse_quantity", "convert", "unit_factor", "DIMENSIONS",
-           "unit_of", "MAX_UNIT_EXPONENT"]
+__all__ = ["parse_unit", "unit_dimension", "parse_quantity", "convert", "unit_factor",
+           "DIMENSIONS", "KINDS", "SI_UNITS", "unit_of", "MAX_UNIT_EXPONENT"]
 
-# factor to SI, and dimension (mass exponent, length exponent)
-_BASE_UNITS: dict[str, tuple[Rational, tuple[int, int]]] = {
-    "kg": (Rational(1), (1, 0)),
-    "g": (Rational(1, 1000), (1, 0)),
-    "mg": (Rational(1, 10**6), (1, 0)),
-    "t": (Rational(1000), (1, 0)),
-    "lb": (Rational(45359237, 10**8), (1, 0)),
-    "m": (Rational(1), (0, 1)),
-    "dm": (Rational(1, 10), (0, 1)),
-    "cm": (Rational(1, 100), (0, 1)),
-    "mm": (Rational(1, 1000), (0, 1)),
-    "km": (Rational(1000), (0, 1)),
-    "in": (Rational(254, 10**4), (0, 1)),
-    "ft": (Rational(3048, 10**4), (0, 1)),
+_MASS, _LENGTH, _TIME, _ANGLE = (1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0), (0, 0, 0, 1)
+_FORCE = (1, 1, -2, 0)
+# factor to SI, and dimension (mass, length, time, angle exponents)
+_BASE_UNITS: dict[str, tuple[sympy.Expr, tuple[int, int, int, int]]] = {
+    "kg": (Rational(1), _MASS),
+    "g": (Rational(1, 1000), _MASS),
+    "mg": (Rational(1, 10**6), _MASS),
+    "t": (Rational(1000), _MASS),
+    "lb": (Rational(45359237, 10**8), _MASS),
+    "m": (Rational(1), _LENGTH),
+    "dm": (Rational(1, 10), _LENGTH),
+    "cm": (Rational(1, 100), _LENGTH),
+    "mm": (Rational(1, 1000), _LENGTH),
+    "km": (Rational(1000), _LENGTH),
+    "in": (Rational(254, 10**4), _LENGTH),
+    "ft": (Rational(3048, 10**4), _LENGTH),
+    "s": (Rational(1), _TIME),
+    "ms": (Rational(1, 1000), _TIME),
+    "min": (Rational(60), _TIME),
+    "N": (Rational(1), _FORCE),
+    "kN": (Rational(1000), _FORCE),
+    "mN": (Rational(1, 1000), _FORCE),
+    "J": (Rational(1), (1, 2, -2, 0)),
+    "rad": (Rational(1), _ANGLE),
+    "deg": (sympy.pi / 180, _ANGLE),
 }
 
-#: the dimension of each kind of quantity a body exercise has
+#: the dimension (mass, length, time, angle) of each kind of quantity an exercise has; the
+#: ``*_rate`` kinds are the entries of a robot's C (M's entries per second)
+KINDS: dict[str, tuple[int, int, int, int]] = {
+    "mass": _MASS, "length": _LENGTH, "density": (1, -3, 0, 0), "inertia": (1, 2, 0, 0),
+    "area": (0, 2, 0, 0), "volume": (0, 3, 0, 0), "dimensionless": (0, 0, 0, 0),
+    "time": _TIME, "angle": _ANGLE, "force": _FORCE, "torque": (1, 2, -2, 0),
+    "mass_length": (1, 1, 0, 0), "inertia_rate": (1, 2, -1, 0),
+    "mass_length_rate": (1, 1, -1, 0), "mass_rate": (1, 0, -1, 0), "energy": (1, 2, -2, 0),
+}
+#: the dimension (mass, length) of each kind of quantity a body exercise has
 DIMENSIONS: dict[str, tuple[int, int]] = {
-    "mass": (1, 0), "length": (0, 1), "density": (1, -3), "inertia": (1, 2),
-    "area": (0, 2), "volume": (0, 3), "dimensionless": (0, 0),
-}
+    kind: dimension[:2] for kind, dimension in KINDS.items()
+    if dimension[2:] == (0, 0) and dimension[:2] != (1, 1)}
+#: the unit of a kind that neither ``units:`` nor the mass and length units fix
+SI_UNITS = {"force": "N", "torque": "N*m", "angle": "rad", "time": "s", "energy": "J"}
 #: the largest power of a base unit (m^3 for a density; 9 leaves room for unusual ones)
 MAX_UNIT_EXPONENT = 9
 
@@ -51,8 +74,21 @@ _SUPERSCRIPTS = {"²": 2, "³": 3}
 
 
 def parse_unit(text: str) -> tuple[Rational, tuple[int, int]]:
-    """Return (factor to SI, (mass exponent, length exponent)) of a unit such as ``kg/m^3``."""
-    factor, mass_exp, length_exp = Rational(1), 0, 0
+    """Return (factor to SI, (mass exponent, length exponent)) of a unit of mass and length
+    such as ``kg/m^3``; a unit with seconds or angles (``N``, ``rad``) is an error here."""
+    factor, dimension = unit_dimension(text)
+    if dimension[2:] != (0, 0):
+        raise ExpressionError(f"{text.strip()!r} is not a unit of mass and length", text, 0)
+    return factor, dimension[:2]
+
+
+def unit_dimension(text: str) -> tuple[sympy.Expr, tuple[int, int, int, int]]:
+    """(factor to SI, (mass, length, time, angle) exponents) of a unit such as ``N*m``.
+
+    >>> unit_dimension("rad/s")
+    (1, (0, 0, -1, 1))
+    """
+    factor, exponents = Rational(1), [0, 0, 0, 0]
     sign, position = 1, 0
     text = text.strip()
     if not text:
@@ -69,10 +105,10 @@ def parse_unit(text: str) -> tuple[Rational, tuple[int, int]]:
             raise ExpressionError(f"the power {power} of {name} is larger than {MAX_UNIT_EXPONENT}",
                                   text, match.start(2))
         exponent = int(power) if power else _SUPERSCRIPTS.get(superscript, 1)
-        base_factor, (dm, dl) = _BASE_UNITS[name]
+        base_factor, dimension = _BASE_UNITS[name]
         factor *= base_factor ** (sign * exponent)
-        mass_exp += sign * exponent * dm
-        length_exp += sign * exponent * dl
+        for index, power_of_base in enumerate(dimension):
+            exponents[index] += sign * exponent * power_of_base
         position = match.end()
         if position < len(text):
             separator = text[position]
@@ -83,7 +119,7 @@ def parse_unit(text: str) -> tuple[Rational, tuple[int, int]]:
             else:
                 raise ExpressionError(f"unexpected {separator!r} in the unit {text!r}", text, position)
             position += 1
-    return factor, (mass_exp, length_exp)
+    return factor, tuple(exponents)
 
 
 def parse_quantity(text: str) -> tuple[Rational, str, Rational]:
@@ -109,42 +145,55 @@ def parse_quantity(text: str) -> tuple[Rational, str, Rational]:
             raise ExpressionError(f"{text.strip()} has too many digits", text, 0)
         raise too_large
     value = Rational(mantissa) * Rational(10) ** int(exponent or 0)
-    si = value * parse_unit(unit)[0] if unit else value
+    si = value * unit_dimension(unit)[0] if unit else value
     if abs(value) > MAX_MAGNITUDE or abs(si) > MAX_MAGNITUDE:
         raise too_large
     return value, unit, si
 
 
-def unit_factor(kind: str, units: dict[str, str]) -> Rational:
-    """SI value of one unit of ``kind`` (mass, length, density, inertia...) in ``units``."""
-    mass_exp, length_exp = DIMENSIONS[kind]
-    mass_factor, _ = parse_unit(units.get("mass", "kg"))
-    length_factor, _ = parse_unit(units.get("length", "m"))
-    return mass_factor ** mass_exp * length_factor ** length_exp
+def unit_factor(kind: str, units: dict[str, str]) -> sympy.Expr:
+    """SI value of one unit of ``kind`` (mass, length, density, inertia, torque...) in
+    ``units``, the unit :func:`unit_of` names."""
+    return unit_dimension(unit_of(kind, units))[0]
 
 
 def convert(si_value: sympy.Expr, kind: str, unit: str | dict[str, str]) -> sympy.Expr:
     """Express an SI value of ``kind`` in ``unit`` (a unit string or a units mapping)."""
     if isinstance(unit, str):
-        factor, dimension = parse_unit(unit)
-        if dimension != DIMENSIONS[kind]:
+        factor, dimension = unit_dimension(unit)
+        if dimension != KINDS[kind]:
             raise ExpressionError(f"{unit!r} is not a unit of {kind}", unit, 0)
     else:
         factor = unit_factor(kind, unit)
     return si_value / factor
 
 
+def _power(unit: str, exponent: int) -> str:
+    return unit if exponent == 1 else f"{unit}^{exponent}"
+
+
 def unit_of(kind: str, units: dict[str, str]) -> str:
-    """The unit string for ``kind`` in ``units``, e.g. ``g*mm^2`` for inertia in g and mm."""
-    mass = units.get("mass", "kg")
-    length = units.get("length", "m")
-    mass_exp, length_exp = DIMENSIONS[kind]
-    parts = []
-    if mass_exp:
-        parts.append(mass if mass_exp == 1 else f"{mass}^{mass_exp}")
+    """The unit string for ``kind`` in ``units``, e.g. ``g*mm^2`` for inertia in g and mm.
+
+    A kind named in ``units`` (``inertia: g*cm^2``, ``torque: N*mm``) is that unit; force,
+    torque, angle and time default to ``N``, ``N*m``, ``rad`` and ``s``; every other kind is
+    built from the mass and length units (kg and m by default), a rate with ``/s``.
+
+    >>> unit_of("inertia_rate", {"inertia": "g*cm^2"}), unit_of("mass_length", {})
+    ('g*cm^2/s', 'kg*m')
+    """
+    if kind in units:
+        return units[kind]
+    if kind in SI_UNITS:
+        return SI_UNITS[kind]
+    if kind.endswith("_rate"):
+        return unit_of(kind[: -len("_rate")], units) + "/s"
+    mass_exp, length_exp, _, _ = KINDS[kind]
+    mass, length = units.get("mass", "kg"), units.get("length", "m")
+    numerator = [_power(mass, mass_exp)] if mass_exp else []
     if length_exp > 0:
-        parts.append(length if length_exp == 1 else f"{length}^{length_exp}")
-    text = "*".join(parts)
+        numerator.append(_power(length, length_exp))
+    text = "*".join(numerator) or "1"
     if length_exp < 0:
-        text += f"/{length}" + (f"^{-length_exp}" if length_exp != -1 else "")
+        text += "/" + _power(length, -length_exp)
     return text
