@@ -9,7 +9,11 @@ A solver never formats text. It records each intermediate result as a :class:`St
 - ``forms`` are the successive right-hand sides after the general formula: the
   substituted form, unevaluated (``MatMul(R, omega, evaluate=False)``) so the matrices show
   as in the source, then partial results; the last form is the result;
-- ``data`` carries named extra values a sentence may quote (a density, a bound...).
+- ``data`` carries named extra values a sentence may quote (a density, a bound...); a
+  numeric result's ``data["unit"]`` is its unit string (``"g*mm^2"``), or one unit per
+  entry nested like the result (``["N*m", "N"]``, as ``numeric_units`` gives them), which
+  the documents write after the number; ``data["values"]`` of :class:`Quantity` values
+  lists the values given, with their units.
 
 A key starting with ``section.`` opens a section (its title comes from i18n).
 """

@@ -20,6 +20,7 @@ from robodyn.templates import messages
 from robodyn.templates.notation import LatexPrinter, joint_indices, latex, symbol_parts
 from robodyn.templates.inline import sanitize_math
 from robodyn.templates.layout import TEXT_WIDTH, EntryNamer, break_form, latex_width
+from robodyn.templates.units_text import UNIT_SPACE, uniform_unit, unit_latex, with_units
 
 __all__ = ["Catalog", "catalog", "Block", "Chain", "exercise_joints", "solution_blocks",
            "fill"]
@@ -70,6 +71,8 @@ class Chain:
     forms: tuple[Any, ...] = ()
     table: tuple[tuple[str, ...], tuple[tuple, ...]] | None = None   # (columns, rows) of a table
     assignments: tuple[tuple[str, Any], ...] | None = None   # (lhs LaTeX, expr) rows of a CSE form
+    unit: str | None = None      # the unit of the result (the last form), after it
+    quantities: tuple[str, ...] | None = None   # "symbol = value unit" LaTeX of given values
 
 
 @dataclass(frozen=True)
@@ -116,6 +119,11 @@ class _Builder:
             if isinstance(value, Text):
                 self.blocks.append(Block("text", value.get(self.catalog.lang)))
         formula = self.catalog.formulas.get(step.key) or {}
+        quantities = step.data.get("values")
+        if isinstance(quantities, Mapping) and quantities and all(
+                hasattr(q, "unit") for q in quantities.values()):
+            self.add_quantities(quantities)
+            return
         if "columns" in formula and "rows" in step.data:
             self.add_table(formula["columns"], step.data["rows"])
             return
@@ -125,12 +133,17 @@ class _Builder:
         forms = list(step.forms)
         if not formula and not forms:
             return
+        unit = step.data.get("unit")
+        if unit is not None and forms:   # a numeric result: its unit after it, or per entry
+            unit = uniform_unit(unit) if not isinstance(unit, str) else unit
+            if unit is None:
+                forms[-1] = with_units(forms[-1], step.data["unit"])
         lhs = fill(formula["lhs"], values, joints=self.joints) if formula.get("lhs") else None
         rhs = fill(formula["rhs"], values, joints=self.joints) if formula.get("rhs") else None
         if forms and isinstance(forms[-1], Mapping):
-            self.add_per_frame(step, formula, forms, values)
+            self.add_per_frame(step, formula, forms, values, unit)
             return
-        self.add_chain(lhs, rhs, forms)
+        self.add_chain(lhs, rhs, forms, unit)
 
     def add_table(self, columns, rows) -> None:
         """A table of values (the DH parameters) as an ``array`` with a header row."""
@@ -142,6 +155,24 @@ class _Builder:
         tex = (r"\begin{array}{%s} %s \\ \hline %s \end{array}"
                % (spec, header, r" \\ ".join(body)))
         self.blocks.append(Block("equation", chain=Chain((tex,), table=(tuple(columns), tuple(rows)))))
+
+    def add_quantities(self, quantities) -> None:
+        """The values an exercise gives, as written: ``R = 100 mm, ρ = 2700 kg/m³``."""
+        printer = self.printer
+        parts = []
+        for symbol, quantity in quantities.items():
+            unit = unit_latex(quantity.unit)
+            parts.append(f"{printer.doprint(symbol)} = {printer.doprint(quantity.value)}"
+                         + (UNIT_SPACE + unit if unit else ""))
+        rows, current = [], ""
+        for part in parts:
+            if current and latex_width(current + r",\quad " + part) > TEXT_WIDTH:
+                rows.append(current + ",")
+                current = ""
+            current = f"{current},\\quad {part}" if current else f"&{part}"
+        rows.append(current)
+        self.blocks.append(Block("equation", chain=Chain(tuple(rows),
+                                                         quantities=tuple(parts))))
 
     def add_assignments(self, formula, assignments, outputs) -> None:
         """The CSE form: one row per temporary, then one per nonzero output entry."""
@@ -160,7 +191,7 @@ class _Builder:
             rows.extend(r"&\quad " + line for line in lines[1:])
         self.blocks.append(Block("equation", chain=Chain(tuple(rows), assignments=tuple(pairs))))
 
-    def add_per_frame(self, step, formula, forms, values) -> None:
+    def add_per_frame(self, step, formula, forms, values, unit=None) -> None:
         """A result by frame name (``{"1": I^1, "2": I^2}``): one chain per frame."""
         for name, result in forms[-1].items():
             frame_values = {**values, "frame": str(name)}
@@ -169,9 +200,11 @@ class _Builder:
                 if formula.get("rhs") else None
             earlier = [f[name] if isinstance(f, Mapping) else f for f in forms[:-1]
                        if not isinstance(f, Mapping) or name in f]
-            self.add_chain(lhs, rhs, earlier + [result])
+            self.add_chain(lhs, rhs, earlier + [result], unit)
 
-    def add_chain(self, lhs: str | None, rhs: str | None, forms: list) -> None:
+    def add_chain(self, lhs: str | None, rhs: str | None, forms: list,
+                  unit: str | None = None) -> None:
+        """The rows of ``lhs = rhs = form_1 = ...``; ``unit`` (a unit string) after the last."""
         lhs_width = latex_width(lhs) + 2 if lhs else 0.0
         room = TEXT_WIDTH - lhs_width
         rows: list[str] = []
@@ -207,9 +240,11 @@ class _Builder:
             current, used, fresh = "&=", 0.0, True
         if current and current not in ("&", "&="):
             rows.append(current)
+        if rows and unit_latex(unit or ""):
+            rows[-1] += UNIT_SPACE + unit_latex(unit)
         if rows:
             self.blocks.append(Block("equation", chain=Chain(tuple(rows), lhs, rhs,
-                                                             tuple(forms))))
+                                                             tuple(forms), unit=unit)))
         if definitions:
             def_rows = []
             for name, lines in definitions:

@@ -29,6 +29,7 @@ from sympy.printing.pretty.stringpict import prettyForm
 
 from robodyn.solvers.expressions.greek import GREEK, PARSER_NAMES
 from robodyn.solvers.unevaluated import CrossProduct
+from robodyn.templates.units_text import UNIT_SPACE, UnitText, unit_latex, unit_unicode
 
 __all__ = [
     "LatexPrinter", "UnicodePrinter", "latex", "unicode", "symbol_parts", "symbol_latex",
@@ -192,7 +193,14 @@ class LatexPrinter(_SympyLatexPrinter):
                 tex += " " + part
         return tex
 
+    def _print_UnitText(self, expr):
+        return unit_latex(expr.text)
+
     def _print_Mul(self, expr):
+        units = [a for a in expr.args if isinstance(a, UnitText)]
+        if units:   # a number and its unit: 1.5 \; N m
+            rest = sp.Mul(*[a for a in expr.args if not isinstance(a, UnitText)])
+            return self._print(rest) + UNIT_SPACE + unit_latex(units[0].text)
         if not expr.is_commutative or any(isinstance(a, AppliedUndef) for a in expr.args):
             return super()._print_Mul(expr)
         coeff, rest = expr.as_coeff_Mul()
@@ -300,7 +308,14 @@ class UnicodePrinter(_SympyPrettyPrinter):
         form.prettyFunc, form.prettyArgs = name, args
         return form
 
+    def _print_UnitText(self, e):
+        return prettyForm(unit_unicode(e.text))
+
     def _print_Mul(self, product):
+        units = [a for a in product.args if isinstance(a, UnitText)]
+        if units:   # a number and its unit: 1.5 N·m
+            rest = self._print(sp.Mul(*[a for a in product.args if not isinstance(a, UnitText)]))
+            return prettyForm(*rest.right(" " + unit_unicode(units[0].text)))
         if not product.is_commutative:
             return super()._print_Mul(product)
         factors = sorted(sp.Mul.make_args(product), key=lambda f: _factor_rank(f, self._joints))

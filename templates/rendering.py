@@ -29,6 +29,7 @@ from robodyn.templates import figures
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
 from robodyn.templates.inline import html_text, latex_to_unicode, md_text, one_line, plain_text, tex_text
+from robodyn.templates.units_text import unit_unicode
 
 __all__ = ["FORMATS", "render_solution", "render_document", "write_atomic"]
 
@@ -80,6 +81,8 @@ def _text_chain(chain, joints) -> str:
     """A chain for the terminal: ``lhs = rhs`` then ``= form`` lines under the ``=``."""
     if chain.table is not None:
         return _text_table(chain.table, joints)
+    if chain.quantities is not None:
+        return ", ".join(latex_to_unicode(part) for part in chain.quantities)
     if chain.assignments is not None:
         return "\n".join(f"{latex_to_unicode(lhs)} = {latex_to_unicode(latex(expr, joints=joints))}"
                          for lhs, expr in chain.assignments)
@@ -88,11 +91,15 @@ def _text_chain(chain, joints) -> str:
     indent = " " * (_visible_width(head) + 1)
     beside_head = not chain.rhs and bool(head)    # the first form goes next to the lhs
     shown_before = lines[0] if lines else ""
-    for form in chain.forms:
+    unit = unit_unicode(chain.unit or "")
+    for number, form in enumerate(chain.forms, start=1):
         block, baseline = unicode_block(form, joints=joints)
         if "\n".join(block) == shown_before:
             continue
         shown_before = "\n".join(block)
+        if unit and number == len(chain.forms):   # the result's unit beside it
+            block = [line + (" " + unit if index == baseline else "")
+                     for index, line in enumerate(block)]
         for index, line in enumerate(block):
             if index == baseline:
                 lines.append((f"{head} = " if beside_head else indent + "= ") + line)
