@@ -10,6 +10,7 @@ broken to the page width. Each format then turns blocks into its own markup.
 from __future__ import annotations
 
 import functools
+import re
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
@@ -17,7 +18,7 @@ import sympy as sp
 
 from robodyn.solvers.exercise.model import Text
 from robodyn.templates import messages
-from robodyn.templates.notation import LatexPrinter, joint_indices, latex, symbol_parts
+from robodyn.templates.notation import LatexPrinter, joint_indices, latex, symbol_latex, symbol_parts
 from robodyn.templates.inline import sanitize_math
 from robodyn.templates.layout import TEXT_WIDTH, EntryNamer, break_form, latex_width
 from robodyn.templates.units_text import UNIT_SPACE, uniform_unit, unit_latex, with_units
@@ -143,7 +144,7 @@ class _Builder:
         if forms and isinstance(forms[-1], Mapping):
             self.add_per_frame(step, formula, forms, values, unit)
             return
-        self.add_chain(lhs, rhs, forms, unit)
+        self.add_chain(lhs, rhs, forms, unit, formula.get("entries"))
 
     def add_table(self, columns, rows) -> None:
         """A table of values (the DH parameters) as an ``array`` with a header row."""
@@ -203,8 +204,10 @@ class _Builder:
             self.add_chain(lhs, rhs, earlier + [result], unit)
 
     def add_chain(self, lhs: str | None, rhs: str | None, forms: list,
-                  unit: str | None = None) -> None:
-        """The rows of ``lhs = rhs = form_1 = ...``; ``unit`` (a unit string) after the last."""
+                  unit: str | None = None, entries: str | None = None) -> None:
+        """The rows of ``lhs = rhs = form_1 = ...``; ``unit`` (a unit string) after the last;
+        ``entries`` (a symbol name, the formula's): the names of the result's entries when
+        it is too wide (G_1, G_2, ... for G), never a letter of the DH table."""
         lhs_width = latex_width(lhs) + 2 if lhs else 0.0
         room = TEXT_WIDTH - lhs_width
         rows: list[str] = []
@@ -214,12 +217,13 @@ class _Builder:
         previous = rhs
         definitions = []
         printer = self.printer
-        for form in forms:
+        for number, form in enumerate(forms, start=1):
             if isinstance(form, bool) or form in (sp.true, sp.false):
                 word = self.catalog.document.get("true" if bool(form) else "false")
                 lines, defs = [r"\text{%s}" % word], []
             else:
-                broken = break_form(form, printer, self.namer, room)
+                broken = break_form(form, printer, self.namer, room,
+                                    entries if number == len(forms) else None)
                 lines, defs = broken.lines, broken.definitions
             if lines[0] == previous and len(lines) == 1:
                 continue
@@ -254,11 +258,55 @@ class _Builder:
                                      chain=Chain(tuple(def_rows))))
 
 
+_TRIG = re.compile(r"(?<![A-Za-z\\])[cs]_\{\d+\}")
+_DOTS = re.compile(r"\\d?dot\{")
+
+
+def _uses(block: Block, pattern: re.Pattern) -> bool:
+    rows = block.chain.rows if block.chain else ()
+    return any(pattern.search(text) for text in (block.text, *rows))
+
+
+def _joint_letter(exercise, joints: Mapping[sp.Symbol, str]) -> str:
+    """The LaTeX of the joint variables' common letter (``\theta``), or ``q``."""
+    links = exercise.problem.robot.links
+    bases = {symbol_parts(link.q.name)[0] for link in links
+             if link.joint == "revolute" and link.q in joints}
+    return symbol_latex(bases.pop()) if len(bases) == 1 else "q"
+
+
+def _with_abbreviations(blocks: list[Block], exercise, joints, document) -> list[Block]:
+    """The blocks with a sentence explaining c_i, s_ij and the dots after the block that
+    first uses each (once per exercise)."""
+    notes = []
+    if joints:
+        notes.append((_TRIG, fill(document["abbreviation_trig"],
+                                  {"q": _joint_letter(exercise, joints)})))
+    notes.append((_DOTS, document["abbreviation_dots"]))
+    out: list[Block] = []
+    pending: list[str] = []
+    for block in blocks:
+        if pending and block.kind != "definitions":   # after a matrix's named entries
+            out.extend(Block("sentence", text) for text in pending)
+            pending = []
+        out.append(block)
+        if block.kind == "section":
+            continue
+        for pattern, text in list(notes):
+            if _uses(block, pattern):
+                pending.append(text)
+                notes.remove((pattern, text))
+    out.extend(Block("sentence", text) for text in pending)
+    return out
+
+
 def solution_blocks(solution, lang: str) -> list[Block]:
     """The blocks of a solution's steps and notes, in order."""
     exercise = solution.exercise
     taken = {symbol_parts(symbol.name)[0] for symbol in getattr(exercise, "symbols", {}).values()
              if isinstance(symbol, sp.Symbol)}
+    if exercise.kind == "robot":   # the DH table's letters name no matrix entries
+        taken |= {"alpha", "theta"}
     builder = _Builder(catalog(lang), exercise_joints(exercise), EntryNamer(taken=taken))
     for step in solution.steps:
         builder.add_step(step)
@@ -267,4 +315,4 @@ def solution_blocks(solution, lang: str) -> list[Block]:
         if sentence:
             builder.blocks.append(Block("sentence", fill(sentence, dict(note.data),
                                                          joints=builder.joints)))
-    return builder.blocks
+    return _with_abbreviations(builder.blocks, exercise, builder.joints, builder.catalog.document)

@@ -159,9 +159,10 @@ class Broken:
 
 
 class _Breaker:
-    def __init__(self, printer: LatexPrinter, namer: EntryNamer):
+    def __init__(self, printer: LatexPrinter, namer: EntryNamer, entry_name: str | None = None):
         self.printer = printer
         self.namer = namer
+        self.entry_name = entry_name
         self.definitions: list[tuple[str, list[str]]] = []
 
     def tex(self, node) -> str:
@@ -264,7 +265,7 @@ class _Breaker:
                 + [r"\left. %s\right)" % inner[-1]])
 
     def named(self, matrix: sp.MatrixBase) -> sp.ImmutableMatrix:
-        letter = self.namer.next()
+        letter = self.entry_name or self.namer.next()
         rows, cols = matrix.shape
         vector = cols == 1 or rows == 1
         entries = []
@@ -280,9 +281,11 @@ class _Breaker:
         return sp.ImmutableMatrix(rows, cols, entries)
 
 
-def break_form(form, printer: LatexPrinter, namer: EntryNamer, width: float) -> Broken:
+def break_form(form, printer: LatexPrinter, namer: EntryNamer, width: float,
+               entry_name: str | None = None) -> Broken:
     r"""Break ``form`` into lines no wider than ``width`` units (first line) and
-    ``width - 2`` (the ``\quad`` continuation lines)."""
-    breaker = _Breaker(printer, namer)
+    ``width - 2`` (the ``\quad`` continuation lines). ``entry_name`` (``"G"``): the name of
+    a too-wide result's entries (G_1, G_2...) instead of the namer's next letter."""
+    breaker = _Breaker(printer, namer, entry_name)
     lines = breaker.lines(form, width)
     return Broken(lines=lines, definitions=breaker.definitions)

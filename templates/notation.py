@@ -27,6 +27,7 @@ from sympy.printing.pretty.pretty import PrettyPrinter as _SympyPrettyPrinter
 from sympy.printing.pretty.pretty_symbology import pretty_symbol
 from sympy.printing.pretty.stringpict import prettyForm
 
+from robodyn.solvers.exercise.abbreviations import joint_indices
 from robodyn.solvers.expressions.greek import GREEK, PARSER_NAMES
 from robodyn.solvers.unevaluated import CrossProduct
 from robodyn.templates.units_text import UNIT_SPACE, UnitText, unit_latex, unit_unicode
@@ -85,19 +86,6 @@ def symbol_latex(name: str, *, bold: bool = False) -> str:
     if sub:
         tex += f"_{{{sub}}}"
     return tex
-
-
-def joint_indices(joint_variables) -> dict[sp.Symbol, str]:
-    """The joints that get c/s notation: those whose names end in their 1-based index.
-
-    ``joint_variables`` is the ordered sequence of joint symbols (``robot.q``).
-    """
-    indices = {}
-    for number, q in enumerate(joint_variables, start=1):
-        match = re.search(r"(\d+)$", q.name)
-        if match and int(match.group(1)) == number:
-            indices[q] = match.group(1)
-    return indices
 
 
 def _trig_subscript(argument: sp.Expr, joints: Mapping[sp.Symbol, str]) -> str | None:

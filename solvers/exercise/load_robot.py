@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 import sympy as sp
 
 from robodyn.solvers.exercise import model as m
+from robodyn.solvers.exercise.abbreviations import check_abbreviation_clash
 from robodyn.solvers.exercise.field_reader import FieldReader
 from robodyn.solvers.exercise.load_units import ROBOT_UNIT_KINDS, read_units
 
@@ -29,6 +30,7 @@ def robot_problem(r: FieldReader, roles: SymbolRoles, want: tuple[str, ...]) -> 
     if not r.has(("robot",)):
         raise r.error((), "missing key 'robot'", hint="describe the robot: convention, links")
     robot = _robot(r, roles, needs_dynamics=bool(set(want) - {"kinematics", "jacobians"}))
+    check_abbreviation_clash(r, robot)
     method = r.string(("method",), m.METHODS) if r.has(("method",)) else "newton-euler"
     values = _robot_values(r, robot) if r.has(("values",)) else {}
     return m.RobotProblem(robot=robot, method=method, want=want, values=values,

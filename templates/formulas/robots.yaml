@@ -86,6 +86,7 @@ ne.inward.tau.prismatic:
   lhs: '\tau_{<<i>>}'
   rhs: '(\mathbf{f}_{<<i>>}^{<<i>>})^T \mathbf{z}_{<<i>>}^{<<i>>}'
 ne.result:
+  entries: 'tau'
   lhs: '\boldsymbol{\tau}'
 
 # --- Newton-Euler, standard DH (Luh-Walker-Paul; frame i at the far end of link i) -------
@@ -167,6 +168,7 @@ el.tau.wrench:
   lhs: '\tau_{<<i>>}'
   rhs: '\frac{d}{dt} \frac{\partial L}{\partial \dot{q}_{<<i>>}} - \frac{\partial L}{\partial q_{<<i>>}} + \left( J_{<<e>>}^T \mathbf{F}_{<<e>>} \right)_{<<i>>}'
 el.result:
+  entries: 'tau'
   lhs: '\boldsymbol{\tau}'
 
 # --- factorization -------------------------------------------------------------------------
@@ -174,12 +176,15 @@ fact.model:
   lhs: 'M(\mathbf{q}) \ddot{\mathbf{q}} + C(\mathbf{q}, \dot{\mathbf{q}}) \dot{\mathbf{q}} + G(\mathbf{q})'
   rhs: '\boldsymbol{\Gamma}'
 fact.M:
+  entries: 'M'
   lhs: 'M(\mathbf{q})'
   rhs: '\frac{\partial \boldsymbol{\tau}}{\partial \ddot{\mathbf{q}}}'
 fact.C:
+  entries: 'C'
   lhs: 'C(\mathbf{q}, \dot{\mathbf{q}})'
   rhs: '\left( \sum_{i} \frac{1}{2} \left( \frac{\partial M_{kj}}{\partial q_i} + \frac{\partial M_{ki}}{\partial q_j} - \frac{\partial M_{ij}}{\partial q_k} \right) \dot{q}_i \right)_{kj}'
 fact.G:
+  entries: 'G'
   lhs: 'G(\mathbf{q})'
   rhs: '\boldsymbol{\tau}(\mathbf{q}, \mathbf{0}, \mathbf{0})'
 fact.Mdot:

@@ -5,6 +5,8 @@ document:
   contents: "Contents"
   default_title: "Exercise solutions"
   problem_sheet_title: "Exercises"
+  abbreviation_trig: "Here $c_{i} = \\cos <<q>>_{i}$ and $s_{i} = \\sin <<q>>_{i}$, and with several indices the sum: $c_{ij} = \\cos(<<q>>_{i} + <<q>>_{j})$, $s_{ij} = \\sin(<<q>>_{i} + <<q>>_{j})$."
+  abbreviation_dots: "A dot over a quantity is its time derivative: $\\dot{x} = dx/dt$, $\\ddot{x} = d^{2}x/dt^{2}$."
   where: "where:"
   "true": "true"
   "false": "false"

@@ -5,6 +5,8 @@ document:
   contents: "Índice"
   default_title: "Respuestas de ejercicios"
   problem_sheet_title: "Ejercicios"
+  abbreviation_trig: "Aquí $c_{i} = \\cos <<q>>_{i}$ y $s_{i} = \\sin <<q>>_{i}$, y con varios índices la suma: $c_{ij} = \\cos(<<q>>_{i} + <<q>>_{j})$, $s_{ij} = \\sin(<<q>>_{i} + <<q>>_{j})$."
+  abbreviation_dots: "Un punto sobre una magnitud es su derivada respecto del tiempo: $\\dot{x} = dx/dt$, $\\ddot{x} = d^{2}x/dt^{2}$."
   where: "donde:"
   "true": "verdadero"
   "false": "falso"
