@@ -51,7 +51,7 @@ def test_robot_chain_uses_c_s_and_dots():
     tex = render_solution(prr_solution(), "tex", "es")
     assert r"c_{2} & - s_{2} & 0 & 0" in tex
     assert r"\dot{\theta}_{2}^{2} c_{23}" in tex
-    assert r"\cos" not in tex
+    assert r"\cos{\left(" not in tex   # (\cos appears only where c_i is explained)
 
 
 def test_english_headings():
