@@ -52,12 +52,18 @@ def solve(
     format: Annotated[SolveFormat, typer.Option("--format", "-f", help="text: results and steps on the terminal; json: the JSON contract; md/tex: the step-by-step solution.")] = SolveFormat.text,
     lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the prose.")] = Language.es,
     form: Annotated[Form, typer.Option("--form", help="Robots' dynamic model: readable (as a teacher writes it), cse (temporaries, then results) or auto (cse beyond 4 joints).")] = Form.auto,
+    items: Annotated[bool, typer.Option("--items", help="Print the item paths a student may answer for this exercise (docs/answers.md), one per line: whole results, then their entries.")] = False,
     timeout: Timeout = DEFAULT_TIMEOUT,
 ) -> None:
     """Solve one exercise and print its results with every intermediate step."""
     with command_time_limit(timeout):
-        solution = solve_exercise(load_exercise(file), form=form.value)   # each names its stage
-        if format is SolveFormat.json:
+        exercise = load_exercise(file)
+        solution = solve_exercise(exercise, form=form.value)   # each names its stage
+        if items:
+            from robodyn.solvers.checking.keys import build_key
+            from robodyn.solvers.checking.targets import answer_items
+            text = "\n".join(answer_items(build_key(exercise, solution)))
+        elif format is SolveFormat.json:
             text = json.dumps(solution_to_data(solution), ensure_ascii=False, indent=2, allow_nan=False)
         else:
             from robodyn.templates.rendering import render_solution

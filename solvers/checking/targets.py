@@ -17,7 +17,7 @@ import sympy as sp
 
 from robodyn.solvers.checking.keys import AnswerKey
 
-__all__ = ["Target", "resolve", "known_items"]
+__all__ = ["Target", "resolve", "known_items", "answer_items"]
 
 _CONTRACT_RESULTS = frozenset({"mass", "center_of_mass", "inertia_com", "inertia", "tau", "M", "C", "G",
                                "kinetic_energy", "potential_energy", "numeric"})
@@ -85,3 +85,19 @@ def known_items(key: AnswerKey) -> list[str]:
     # the contract's paths first (docs/answers.md), solver extras (T0, com0...) after
     order = {path: n for n, path in enumerate(found)}
     return sorted(found, key=lambda path: (path.split(".")[0] not in _CONTRACT_RESULTS, order[path]))
+
+
+def answer_items(key: AnswerKey) -> list[str]:
+    """Every path a student may answer: the whole results (:func:`known_items`), then the
+    entries of each matrix or vector among them (``M.1.2``, ``G.3``, ``inertia.1.2.3``)."""
+    whole = known_items(key)
+    entries = []
+    for path in whole:
+        value = resolve(key, path).value
+        if isinstance(value, sp.MatrixBase):
+            rows, cols = value.shape
+            if 1 in (rows, cols):
+                entries += [f"{path}.{i}" for i in range(1, rows * cols + 1)]
+            else:
+                entries += [f"{path}.{i}.{j}" for i in range(1, rows + 1) for j in range(1, cols + 1)]
+    return whole + entries
