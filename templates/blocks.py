@@ -78,8 +78,9 @@ class Chain:
 
 @dataclass(frozen=True)
 class Block:
-    """``kind`` is ``section``, ``sentence`` (trusted prose), ``text`` (from the exercise
-    file), ``equation`` or ``definitions`` (named matrix entries; ``text`` is "where:")."""
+    """``kind`` is ``section``, ``sentence`` (trusted prose), ``note`` (trusted prose set
+    apart: what an abbreviation stands for), ``text`` (from the exercise file), ``equation``
+    or ``definitions`` (named matrix entries; ``text`` is "where:")."""
 
     kind: str
     text: str = ""
@@ -287,16 +288,16 @@ def _with_abbreviations(blocks: list[Block], exercise, joints, document) -> list
     pending: list[str] = []
     for block in blocks:
         if pending and block.kind != "definitions":   # after a matrix's named entries
-            out.extend(Block("sentence", text) for text in pending)
+            out.extend(Block("note", text) for text in pending)
             pending = []
         out.append(block)
-        if block.kind == "section":
+        if block.kind in ("section", "text"):   # the file's own words explain nothing here
             continue
         for pattern, text in list(notes):
             if _uses(block, pattern):
                 pending.append(text)
                 notes.remove((pattern, text))
-    out.extend(Block("sentence", text) for text in pending)
+    out.extend(Block("note", text) for text in pending)
     return out
 
 
