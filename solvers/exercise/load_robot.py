@@ -15,9 +15,11 @@ from typing import TYPE_CHECKING
 import sympy as sp
 
 from robodyn.solvers.exercise import model as m
+from robodyn.solvers.exercise.abbreviations import check_abbreviation_clash
 from robodyn.solvers.exercise.field_reader import FieldReader
 from robodyn.solvers.exercise.link_data import link_friction, link_inertia, link_mass, link_motor
 from robodyn.solvers.exercise.robot_values import robot_state, robot_values
+from robodyn.solvers.exercise.load_units import ROBOT_UNIT_KINDS, read_units
 
 if TYPE_CHECKING:
     from robodyn.solvers.exercise.loader import SymbolRoles
@@ -33,10 +35,12 @@ def robot_problem(r: FieldReader, roles: SymbolRoles, want: tuple[str, ...]) -> 
     if not r.has(("robot",)):
         raise r.error((), "missing key 'robot'", hint="describe the robot: convention, links")
     robot = _robot(r, roles, needs_dynamics=bool(set(want) - {"kinematics", "jacobians"}))
+    check_abbreviation_clash(r, robot)
     method = r.string(("method",), m.METHODS) if r.has(("method",)) else "newton-euler"
     values = robot_values(r, robot) if r.has(("values",)) else {}
     state = robot_state(r, robot, values) if r.has(("state",)) else None
-    return m.RobotProblem(robot=robot, method=method, want=want, values=values, state=state)
+    return m.RobotProblem(robot=robot, method=method, want=want, values=values, state=state,
+                          units=read_units(r, ROBOT_UNIT_KINDS))
 
 
 def _robot(r: FieldReader, roles: SymbolRoles, needs_dynamics: bool) -> m.Robot:

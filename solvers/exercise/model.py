@@ -241,9 +241,11 @@ class RobotProblem:
     want: tuple[str, ...] = ROBOT_WANTS
     values: Mapping[sp.Symbol, sp.Expr] = field(default_factory=dict)
     state: RobotState | None = None
+    units: Mapping[str, str] = field(default_factory=dict)   # {"length": "mm", "torque": "N*mm"}
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "values", MappingProxyType(dict(self.values)))
+        object.__setattr__(self, "units", MappingProxyType(dict(self.units)))
 
     __reduce__ = reduce_frozen   # MappingProxyType does not pickle
 
