@@ -19,8 +19,9 @@ import sympy as sp
 
 from robodyn.solvers.exercise.model import BodyProblem, RobotProblem
 from robodyn.solvers.expressions.units import unit_factor, unit_of
+from robodyn.solvers.steps import Step
 
-__all__ = ["numeric_kinds", "numeric_units", "robot_in_units"]
+__all__ = ["numeric_kinds", "numeric_units", "robot_in_units", "robot_numeric_steps"]
 
 _BODY_KINDS = {"mass": "mass", "center_of_mass": "length", "inertia_com": "inertia",
                "inertia": "inertia"}
@@ -122,3 +123,26 @@ def _flat(kinds) -> set[str]:
         else:
             found |= _flat(kind.values() if isinstance(kind, Mapping) else kind)
     return found
+
+
+_STATE_UNITS = {"q": ("rad", "m"), "qd": ("rad/s", "m/s"), "qdd": ("rad/s^2", "m/s^2")}
+
+
+def robot_numeric_steps(exercise, steps: tuple[Step, ...], numeric: Mapping[str, Any]) -> tuple[Step, ...]:
+    """The "Numerical values" steps of a robot with the numbers of ``numeric`` (already in the
+    exercise's units) and each entry's unit in ``data["unit"]``; the state in SI (as given,
+    exact: rad or m, per second, per second squared)."""
+    units = numeric_units(exercise, numeric)
+    joints = tuple(link.joint for link in exercise.problem.robot.links)
+    found = []
+    for step in steps:
+        name = step.key[len("robot.numeric."):] if step.key.startswith("robot.numeric.") else None
+        if name is not None and name.startswith("state."):
+            pair = _STATE_UNITS.get(name[len("state."):])
+            if pair is not None:
+                step = Step(step.key, step.labels, step.forms,
+                            {**step.data, "unit": [pair[joint != "revolute"] for joint in joints]})
+        elif name in numeric and name in units:
+            step = Step(step.key, step.labels, (numeric[name],), {**step.data, "unit": units[name]})
+        found.append(step)
+    return tuple(found)

@@ -32,8 +32,10 @@ def _dispatch(exercise: Exercise, form: str) -> Solution:
         from robodyn.solvers.bodies.solver import solve_body
         return solve_body(exercise)
     if isinstance(exercise.problem, RobotProblem):
-        from robodyn.solvers.numeric_units import robot_in_units
+        from robodyn.solvers.numeric_units import robot_in_units, robot_numeric_steps
         from robodyn.solvers.robots.solver import solve_robot
         solution = solve_robot(exercise, form)
-        return replace(solution, numeric=robot_in_units(exercise, solution.numeric))
+        numeric = robot_in_units(exercise, solution.numeric)
+        return replace(solution, numeric=numeric,
+                       steps=robot_numeric_steps(exercise, solution.steps, numeric))
     raise TypeError(f"no solver for {type(exercise.problem).__name__}")
