@@ -2,8 +2,8 @@
 
 Called by :mod:`robodyn.solvers.exercise.load_robot`. Every number becomes an exact SI
 value. A value is a number (``0.5``), a numeric formula (``pi/2``) or a number with a unit:
-the mass and length units of :mod:`robodyn.solvers.expressions.units` and their products
-(``300 mm``, ``2 kg``, ``0.05 kg*m^2``), angles (``90 deg``, ``1.2 rad``), each optionally
+the units of :mod:`robodyn.solvers.expressions.units` and their products (``300 mm``,
+``2 kg``, ``0.05 kg*m^2``, ``15 N``, ``2 N*m``), angles (``90 deg``, ``1.2 rad``), each optionally
 per second or per second squared (``9.81 m/s^2``, ``30 deg/s``). A joint's state is an angle
 (revolute; a plain number is radians) or a length (prismatic; a plain number is metres).
 """
@@ -17,14 +17,14 @@ import sympy as sp
 from robodyn.solvers.errors import ExpressionError
 from robodyn.solvers.exercise import model as m
 from robodyn.solvers.exercise.field_reader import FieldReader
-from robodyn.solvers.expressions.units import parse_quantity, parse_unit
+from robodyn.solvers.expressions.units import parse_quantity, parse_unit, unit_dimension
 
 __all__ = ["robot_values", "robot_state", "robot_parameters"]
 
 _NUMBER = re.compile(r"\s*[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 _PER_SECOND = re.compile(r"\s*/\s*s\s*(?:(?:\^|\*\*)\s*(\d)|(²))?\s*$")
 _ANGLES = {"deg": sp.pi / 180, "°": sp.pi / 180, "rad": sp.S.One}
-_UNITS_HINT = "write e.g. 300 mm, 2 kg, 0.05 kg*m^2, 90 deg or 9.81 m/s^2"
+_UNITS_HINT = "write e.g. 300 mm, 2 kg, 0.05 kg*m^2, 15 N, 2 N*m, 90 deg or 9.81 m/s^2"
 # what each state entry may be measured in: (dimension, power of 1/s)
 _STATE_KEYS = (("q", 0), ("qd", 1), ("qdd", 2))
 
@@ -39,7 +39,11 @@ def _unit(text: str) -> tuple[sp.Expr, str, int]:
     text = text.strip()
     if text in _ANGLES:
         return _ANGLES[text], "angle", seconds
-    factor, dimension = parse_unit(text)
+    try:
+        factor, dimension = parse_unit(text)
+    except ExpressionError:   # forces, torques and the like (15 N, 2 N*m, 0.1 N*m*s): SI factor only
+        factor, exponents = unit_dimension(text)
+        return factor, exponents, seconds
     return factor, dimension, seconds
 
 

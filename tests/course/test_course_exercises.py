@@ -118,3 +118,32 @@ def test_cylindrical_rpp_arm_agrees_with_pinocchio():
         np.testing.assert_allclose(np.asarray(M(*x[0]), dtype=float), mass_matrix(oracle, x[0]), atol=1e-10)
         np.testing.assert_allclose(np.ravel(G(*x[0])), gravity_vector(oracle, x[0]), atol=1e-10)
     assert s.results["methods_agree"] is True
+
+
+def test_craig_2r_with_point_masses_is_craigs_equation_6_60():
+    e, s = solved("c07-craig-2r-point-masses.yaml")
+    m1, m2, l1, l2, g = (S(e, n) for n in ("m1", "m2", "l1", "l2", "g"))
+    t1, t2 = S(e, "theta1"), S(e, "theta2")
+    d1, d2 = (e.problem.robot.links[i].qd for i in (0, 1))
+    a1, a2 = (e.problem.robot.links[i].qdd for i in (0, 1))
+    c1, c2, s2, c12 = sp.cos(t1), sp.cos(t2), sp.sin(t2), sp.cos(t1 + t2)
+    tau1 = (m2 * l2**2 * (a1 + a2) + m2 * l1 * l2 * c2 * (2 * a1 + a2) + (m1 + m2) * l1**2 * a1
+            - m2 * l1 * l2 * s2 * d2**2 - 2 * m2 * l1 * l2 * s2 * d1 * d2
+            + m2 * l2 * g * c12 + (m1 + m2) * l1 * g * c1)
+    tau2 = m2 * l1 * l2 * c2 * a1 + m2 * l1 * l2 * s2 * d1**2 + m2 * l2 * g * c12 + m2 * l2**2 * (a1 + a2)
+    assert same(s.results["tau"], [tau1, tau2])
+
+
+def test_rrr_arm_with_a_tool_force_agrees_with_pinocchio_at_its_state():
+    from oracles.from_exercise import oracle_of, state_of
+    from oracles.pinocchio_dh import gravity_vector, rnea_with_tool_wrench
+    e, s = solved("c10-rrr-standard-tool.yaml")
+    dh, tool, f, n = oracle_of(e)
+    q, qd, qdd = state_of(e)
+    assert list(f) == [0.0, 0.0, -15.0]                     # "15 N" read as SI
+    np.testing.assert_allclose(np.array(s.numeric["tau"], dtype=float).ravel(),
+                               rnea_with_tool_wrench(dh, q, qd, qdd, tool, f, n), atol=1e-9)
+    G = np.array(s.numeric["G"], dtype=float).ravel()
+    np.testing.assert_allclose(G, gravity_vector(dh, q), atol=1e-9)
+    assert G[0] == 0                                        # gravity does not load the vertical axis
+    assert float(s.numeric["tool_wrench_torque"][0]) != 0   # the tool force does

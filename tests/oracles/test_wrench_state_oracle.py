@@ -16,50 +16,14 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from oracles.pinocchio_dh import (DHLink, DHRobot, armature_model, gravity_vector, mass_matrix,
-                                  rnea_with_tool_wrench)
+from oracles.from_exercise import armature_of, oracle_of, state_of
+from oracles.pinocchio_dh import DHRobot, armature_model, gravity_vector, mass_matrix, rnea_with_tool_wrench
 from robodyn.solvers.exercise.loader import load_exercise
 from robodyn.solvers.robots.solver import solve_robot
 from robodyn.solvers.robots.symbols import by_name, substitute
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "robots"
 TOL = 1e-9
-
-
-def _float(x, named) -> float:
-    return float(substitute(sp.sympify(x), named))
-
-
-def _oracle(exercise):
-    """(DHRobot, tool tuple or None, f, n) of a loaded exercise, its values put in."""
-    problem = exercise.problem
-    robot, named = problem.robot, by_name(problem.values)
-    links = []
-    for link in robot.links:
-        theta = link.theta - link.q if link.joint == "revolute" else link.theta
-        d = link.d - link.q if link.joint == "prismatic" else link.d
-        links.append(DHLink(link.joint, _float(link.alpha, named), _float(link.a, named),
-                            _float(d, named), _float(theta, named), _float(link.mass, named),
-                            tuple(_float(v, named) for v in link.com),
-                            tuple(tuple(_float(link.inertia[i, j], named) for j in range(3))
-                                  for i in range(3))))
-    dh = DHRobot(robot.convention, tuple(links), tuple(_float(v, named) for v in robot.gravity))
-    tool = None if robot.tool is None else tuple(
-        _float(getattr(robot.tool, k), named) for k in ("alpha", "a", "d", "theta"))
-    f = np.array([_float(v, named) for v in robot.tool_force])
-    n = np.array([_float(v, named) for v in robot.tool_moment])
-    return dh, tool, f, n
-
-
-def _armature(exercise) -> np.ndarray:
-    named = by_name(exercise.problem.values)
-    return np.array([_float(link.motor.ratio ** 2 * link.motor.inertia, named) if link.motor else 0.0
-                     for link in exercise.problem.robot.links])
-
-
-def _state(exercise):
-    s = exercise.problem.state
-    return tuple(np.array([float(v) for v in part]) for part in (s.q, s.qd, s.qdd))
 
 
 def _vec(x) -> np.ndarray:
@@ -75,8 +39,8 @@ def _mat(x) -> np.ndarray:
 def test_numbers_at_the_state_match_rnea_with_external_force(name, form):
     exercise = load_exercise(DATA / f"{name}.yaml")
     numeric = solve_robot(exercise, form).numeric
-    dh, tool, f, n = _oracle(exercise)
-    q, qd, qdd = _state(exercise)
+    dh, tool, f, n = oracle_of(exercise)
+    q, qd, qdd = state_of(exercise)
     zero = 0 * q
     np.testing.assert_allclose(_vec(numeric["tau"]), rnea_with_tool_wrench(dh, q, qd, qdd, tool, f, n),
                                atol=TOL, rtol=0)
@@ -100,7 +64,7 @@ def test_symbolic_tau_with_a_tool_wrench_matches_rnea_at_random_states(name):
     exercise = load_exercise(DATA / f"{name}.yaml")
     results = solve_robot(exercise, "readable").results
     robot, named = exercise.problem.robot, by_name(exercise.problem.values)
-    dh, tool, f, n = _oracle(exercise)
+    dh, tool, f, n = oracle_of(exercise)
     args = list(robot.q) + list(robot.qd) + list(robot.qdd)
     tau = sp.lambdify(args, substitute(results["tau"], named), "numpy")
     G = sp.lambdify(args, substitute(results["G"], named), "numpy")
@@ -124,9 +88,9 @@ def test_motors_match_pinocchio_armature_and_friction_the_hand_derivation(form):
     exercise = load_exercise(DATA / "rr-drive.yaml")
     solution = solve_robot(exercise, form)
     numeric = solution.numeric
-    dh, tool, f, n = _oracle(exercise)
-    q, qd, qdd = _state(exercise)
-    armature = _armature(exercise)
+    dh, tool, f, n = oracle_of(exercise)
+    q, qd, qdd = state_of(exercise)
+    armature = armature_of(exercise)
     np.testing.assert_allclose(np.diag(_mat(numeric["M_motor"])), armature, atol=TOL, rtol=0)
     model = armature_model(dh, armature)
     import pinocchio as pin
