@@ -4,7 +4,6 @@ arguments or keys. Run as a real process, as a teacher's script would."""
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import pytest
@@ -23,11 +22,8 @@ def robodyn():
 
 
 @pytest.fixture(scope="module")
-def key(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("key")
-    for name in ("u05-e09.yaml", "u05-e10.yaml"):
-        shutil.copy(EXERCISES / name, folder / name)
-    return folder
+def key(unit_key_folder):
+    return unit_key_folder
 
 
 @pytest.mark.parametrize("answers, code, located", [

@@ -6,34 +6,23 @@ import shutil
 from pathlib import Path
 
 import pytest
-import typer
 from typer.testing import CliRunner
 
 from robodyn.cli.check_command import register
+from support.cli_apps import app_with
 from robodyn.templates import pdf as pdf_module
 
 ROOT = Path(__file__).resolve().parents[2]
 EXERCISES = ROOT / "exercises" / "unidad05"
 DATA = Path(__file__).resolve().parents[1] / "data" / "answers"
 
-app = typer.Typer()
-register(app)
-
-
-@app.callback()
-def _main() -> None:
-    """A group, so that the command is invoked by name as in robodyn."""
-
-
+app = app_with(register)
 runner = CliRunner()
 
 
 @pytest.fixture(scope="module")
-def key_dir(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("key")
-    for name in ("u05-e09.yaml", "u05-e10.yaml"):
-        shutil.copy(EXERCISES / name, folder / name)
-    return folder
+def key_dir(unit_key_folder):
+    return unit_key_folder
 
 
 @pytest.fixture()
