@@ -8,8 +8,8 @@ number: 9
 kind: robot
 title: {es: "Robot cilíndrico RPP", en: "Cylindrical RPP robot"}
 statement:
-  es: "Para el robot cilíndrico RPP de la figura, con la tabla de Denavit-Hartenberg estándar, obtener por Newton-Euler las ecuaciones dinámicas y las matrices $M$, $C$ y $G$."
-  en: "For the cylindrical RPP robot of the figure, with the standard Denavit-Hartenberg table, derive by Newton-Euler the dynamic equations and the matrices $M$, $C$ and $G$."
+  es: "Para el robot cilíndrico RPP (base giratoria, columna y brazo prismáticos), con la tabla de Denavit-Hartenberg estándar, obtener por Newton-Euler las ecuaciones dinámicas y las matrices $M$, $C$ y $G$."
+  en: "For the cylindrical RPP robot (a turning base, a prismatic column and a prismatic arm), with the standard Denavit-Hartenberg table, derive by Newton-Euler the dynamic equations and the matrices $M$, $C$ and $G$."
 robot:
   convention: standard
   gravity: [0, 0, -g]

@@ -9,8 +9,8 @@ number: 10
 kind: robot
 title: {es: "Brazo articulado RRR con herramienta", en: "Articulated RRR arm with a tool"}
 statement:
-  es: "El brazo articulado RRR de la figura, con la tabla de Denavit-Hartenberg estándar, lleva una herramienta a una distancia $a_e$ del último eje que empuja una superficie con una fuerza $F$ según su eje $-z$. Obtener el modelo dinámico y los pares en las articulaciones en la configuración dada."
-  en: "The articulated RRR arm of the figure, with the standard Denavit-Hartenberg table, carries a tool at distance $a_e$ from the last axis that pushes on a surface with a force $F$ along its $-z$ axis. Find the dynamic model and the joint torques at the given configuration."
+  es: "El brazo articulado RRR, con la tabla de Denavit-Hartenberg estándar, lleva una herramienta a una distancia $a_e$ del último eje que empuja una superficie con una fuerza $F$ según su eje $-z$. Obtener el modelo dinámico y los pares en las articulaciones en la configuración dada."
+  en: "The articulated RRR arm, with the standard Denavit-Hartenberg table, carries a tool at distance $a_e$ from the last axis that pushes on a surface with a force $F$ along its $-z$ axis. Find the dynamic model and the joint torques at the given configuration."
 robot:
   convention: standard
   gravity: [0, 0, -g]
