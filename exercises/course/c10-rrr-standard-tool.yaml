@@ -2,8 +2,8 @@
 # "Robot Modeling and Control" (Wiley, 2006), Example 3.3 (its standard DH table: α1 = 90°,
 # d1; a2; a3), with a tool frame at distance ae along x3 that pushes on a surface with a
 # force F along the tool's −z axis (Craig's f_{N+1}, the force the tool exerts on the
-# environment), at a given configuration, as in Craig's Exercise 5.16 / 6.14 style static
-# and dynamic problems. Numbers as a teacher would give them.
+# environment; its joint torques are J_eᵀ w, Craig, "Introduction to Robotics", 3rd ed.,
+# Section 5.10), at a given configuration. Numbers as a teacher would give them.
 id: c10-rrr-tool
 number: 10
 kind: robot
