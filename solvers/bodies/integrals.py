@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from robodyn.solvers.bodies.tidy import tidy
 from robodyn.solvers.exercise.model import Body, Region
 
 __all__ = ["COORDINATES", "region_of", "position", "volume_element", "integral", "integrate_over",
@@ -105,7 +106,7 @@ def integrate_over(region: Region, integrand: sp.Expr) -> sp.Expr:
     expr = integrand * volume_element(region)
     for bound in region.bounds:
         expr = sp.integrate(sp.expand(expr), bound)
-    return sp.factor(sp.simplify(expr)) if expr.has(sp.sin, sp.cos) else sp.factor(expr)
+    return tidy(sp.simplify(expr)) if expr.has(sp.sin, sp.cos) else tidy(expr)
 
 
 def partial_integral(region: Region, integrand: sp.Expr) -> sp.Integral | None:

@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import sympy as sp
 
+from robodyn.solvers.bodies.tidy import tidy
+
 __all__ = ["steiner_term", "tensor_in_frame", "tensor_at_com", "com_in_frame"]
 
 
@@ -30,16 +32,16 @@ def steiner_term(mass: sp.Expr, p: sp.ImmutableMatrix) -> sp.ImmutableMatrix:
 def tensor_in_frame(inertia_com: sp.ImmutableMatrix, mass: sp.Expr, R: sp.ImmutableMatrix,
                     p_com: sp.ImmutableMatrix) -> sp.ImmutableMatrix:
     """I^F from the tensor at the centre of mass, the rotation R_C^F and p_C^F."""
-    return sp.ImmutableMatrix(R * inertia_com * R.T + steiner_term(mass, p_com)).applyfunc(sp.factor)
+    return sp.ImmutableMatrix(R * inertia_com * R.T + steiner_term(mass, p_com)).applyfunc(tidy)
 
 
 def tensor_at_com(inertia_frame: sp.ImmutableMatrix, mass: sp.Expr, R: sp.ImmutableMatrix,
                   p_com: sp.ImmutableMatrix) -> sp.ImmutableMatrix:
     """The inverse: I^C from I^F (the check of the seed's exercise 8)."""
-    return sp.ImmutableMatrix(R.T * (inertia_frame - steiner_term(mass, p_com)) * R).applyfunc(sp.factor)
+    return sp.ImmutableMatrix(R.T * (inertia_frame - steiner_term(mass, p_com)) * R).applyfunc(tidy)
 
 
 def com_in_frame(center: sp.ImmutableMatrix, R: sp.ImmutableMatrix,
                  origin: sp.ImmutableMatrix) -> sp.ImmutableMatrix:
     """p_C^F = R (p_C - o_F) for a frame whose origin o_F is given in shape coordinates."""
-    return sp.ImmutableMatrix(R * (center - origin)).applyfunc(sp.factor)
+    return sp.ImmutableMatrix(R * (center - origin)).applyfunc(tidy)
