@@ -15,6 +15,7 @@ import sympy as sp
 from robodyn.solvers.errors import ExerciseError, ExpressionError
 from robodyn.solvers.expressions.numbers import out_of_range
 from robodyn.solvers.expressions.parser import parse_expression
+from robodyn.solvers.expressions.units import split_angle
 from robodyn.solvers.exercise.yaml_source import Lines, _dotted
 
 __all__ = ["FieldReader", "dotted"]
@@ -141,6 +142,18 @@ class FieldReader:
         if not isinstance(expr, sp.MatrixBase) or expr.shape != (rows, cols):
             raise self.error(path, f"expected a {rows}x{cols} matrix", hint=hint)
         return sp.ImmutableMatrix(expr)
+
+    def angle(self, path: tuple) -> sp.Expr:
+        """An angle in radians: a formula (``pi/6``, ``beta``), or one followed by ``deg``
+        (``30 deg``, ``30deg``: exactly pi/6) or ``rad``."""
+        value = self.get(path)
+        if isinstance(value, str):
+            text, factor = split_angle(value)
+            expr = self._parse(path, text)
+            if isinstance(expr, sp.MatrixBase):
+                raise self.error(path, "expected a single angle, got a vector or matrix")
+            return expr * factor
+        return self.expression(path)
 
     def _parse(self, path: tuple, value: Any) -> sp.Basic:
         if isinstance(value, bool) or value is None or isinstance(value, (dict, list)):

@@ -14,13 +14,14 @@ from typing import Literal, Mapping, Union
 import sympy as sp
 
 __all__ = [
-    "Text", "ConceptProblem", "Frame", "Region", "Body", "Quantity", "BodyProblem",
+    "Text", "ConceptProblem", "Frame", "Region", "Body", "Part", "Quantity", "BodyProblem",
     "Link", "Tool", "Robot", "RobotProblem", "Exercise", "Problem",
-    "SHAPES", "BODY_WANTS", "ROBOT_WANTS", "METHODS", "Grading", "PARTIAL_CREDITS",
+    "SHAPES", "PART_SHAPES", "BODY_WANTS", "ROBOT_WANTS", "METHODS", "Grading", "PARTIAL_CREDITS",
     "FOLLOW_THROUGH_RELATIONS",
 ]
 
-SHAPES = ("cuboid", "cylinder", "tube", "cone", "sphere", "rod", "custom")
+SHAPES = ("cuboid", "cylinder", "tube", "cone", "sphere", "rod", "custom", "point", "composite")
+PART_SHAPES = SHAPES[:-1]                         # a part is anything but a composite
 BODY_WANTS = ("mass", "center_of_mass", "inertia_com", "inertia")
 ROBOT_WANTS = ("kinematics", "jacobians", "energies", "dynamics", "matrices", "skew_symmetry")
 METHODS = ("newton-euler", "euler-lagrange", "both")
@@ -76,6 +77,7 @@ class Frame:
     R: sp.ImmutableMatrix
     origin: sp.ImmutableMatrix | None = None
     p_com: sp.ImmutableMatrix | None = None
+    reading: Literal["exact", "rounded", "floats"] = "exact"   # how a numeric R of decimals was read
 
 
 @dataclass(frozen=True)
@@ -88,16 +90,33 @@ class Region:
 
 @dataclass(frozen=True)
 class Body:
-    """A rigid body: a primitive shape with ``dimensions``, or a ``custom`` region."""
+    """A rigid body: a primitive shape with ``dimensions``, a ``custom`` region, a ``point``
+    mass, or a ``composite`` of ``parts``."""
 
     shape: str
     dimensions: Mapping[str, sp.Expr] = field(default_factory=dict)
     mass: sp.Expr | None = None
     density: sp.Expr | None = None
     region: Region | None = None
+    parts: tuple["Part", ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "dimensions", MappingProxyType(dict(self.dimensions)))
+
+
+@dataclass(frozen=True)
+class Part:
+    """One part of a composite body: a body (any shape but composite) placed in the
+    composite's frame. Its points are x = position + attitude x_part; ``position`` is where
+    the part's own origin (its shape frame's) sits; ``attitude``'s columns are its axes.
+    A removed part (a hole, a pocket) is subtracted."""
+
+    name: str
+    body: Body
+    position: sp.ImmutableMatrix
+    attitude: sp.ImmutableMatrix
+    remove: bool = False
+    reading: Literal["exact", "rounded", "floats"] = "exact"   # how a numeric R of decimals was read
 
 
 @dataclass(frozen=True)

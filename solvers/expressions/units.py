@@ -148,3 +148,25 @@ def unit_of(kind: str, units: dict[str, str]) -> str:
     if length_exp < 0:
         text += f"/{length}" + (f"^{-length_exp}" if length_exp != -1 else "")
     return text
+
+
+#: units of an angle written in an exercise file (``90 deg``): the exact factor to radians
+ANGLE_UNITS: dict[str, sympy.Expr] = {"rad": sympy.Integer(1), "deg": sympy.pi / 180}
+_ANGLE = re.compile(r"^(.*?)\s*(?<![A-Za-z_])(deg|rad|°)\s*$", re.S)
+
+
+def split_angle(text: str) -> tuple[str, sympy.Expr]:
+    """Split ``"30 deg"`` into the formula ``"30"`` and its exact factor to radians (π/180);
+    a text without ``deg``/``rad``/``°`` is radians.
+
+    >>> split_angle("30deg"), split_angle("pi/6")
+    (('30', pi/180), ('pi/6', 1))
+    """
+    match = _ANGLE.match(text)
+    if not match or not match.group(1):
+        return text, ANGLE_UNITS["rad"]
+    unit = "deg" if match.group(2) == "°" else match.group(2)
+    return match.group(1), ANGLE_UNITS[unit]
+
+
+__all__ += ["ANGLE_UNITS", "split_angle"]
