@@ -10,6 +10,9 @@ One function per section, in the order of the solution: :func:`_mass_steps`,
 :mod:`steiner`), :func:`_numeric_steps`. :class:`Sections` says which of them ``want`` asks
 for; the integrals themselves are always computed (every later result needs them).
 
+A composite body or a point mass is solved by :mod:`composite`, which shares the frames and
+numbers sections with this module.
+
 The mass symbol, when given, is what the symbolic results are written with: a uniform body
 gets rho = m / V; a density field k f(x) with one free scale k gets k = m / ∫ f dV.
 """
@@ -27,7 +30,8 @@ from robodyn.solvers.exercise.model import BodyProblem, Exercise
 from robodyn.solvers.steps import Step, Solution, section
 from robodyn.solvers.expressions.units import unit_factor, unit_of
 
-__all__ = ["solve_body"]
+__all__ = ["solve_body", "Sections", "density_of", "mass_substitution", "frame_steps",
+           "numeric_results", "numeric_steps"]
 
 _AXES = "xyz"
 
@@ -53,6 +57,9 @@ def solve_body(exercise: Exercise) -> Solution:
     """Mass -> centre of mass -> tensor at the centre -> frames (Steiner) -> numbers."""
     problem: BodyProblem = exercise.problem  # type: ignore[assignment]
     body = problem.body
+    if body.shape in ("composite", "point"):
+        from robodyn.solvers.bodies.composite import solve_composite, solve_point
+        return solve_composite(exercise) if body.shape == "composite" else solve_point(exercise)
     want = set(problem.want)
     sections = Sections.of(want)
 
@@ -136,6 +143,8 @@ def _frame_steps(frames, center, tensor_com, mass) -> tuple[list[Step], dict, di
     tensors, coms = {}, {}
     for frame in frames:
         labels = {"frame": frame.name}
+        if frame.reading != "exact":   # a matrix of decimals: say how it was read
+            steps.append(Step(f"body.frame.R.{frame.reading}", labels=labels, forms=(frame.R,)))
         if frame.p_com is not None:
             p = sp.ImmutableMatrix(frame.p_com)
         else:
@@ -155,6 +164,9 @@ def _frame_steps(frames, center, tensor_com, mass) -> tuple[list[Step], dict, di
         steps.append(Step("body.frame.inverse", labels=labels, forms=(display, back),
                           data={"p_back": p_back, "agrees": sp.simplify(back - tensor_com) == sp.zeros(3)}))
     return steps, tensors, coms
+
+
+frame_steps = _frame_steps
 
 
 _NUMERIC_KINDS = {"mass": "mass", "center_of_mass": "length", "inertia_com": "inertia"}
@@ -244,3 +256,8 @@ def _numeric(problem: BodyProblem, results: dict, mass_integral: sp.Expr, mass_s
         if tensors:
             numeric["inertia"] = tensors
     return numeric
+
+
+# shared with the composite and point solvers (:mod:`composite`)
+density_of, mass_substitution = _density, _mass_substitution
+numeric_results, numeric_steps = _numeric, _numeric_steps

@@ -48,3 +48,59 @@ body.numeric.inertia_com:
   lhs: '\mathbf{I}^{C}'
 body.numeric.inertia:
   lhs: '\mathbf{I}^{<<frame>>}'
+# point masses and composite bodies (solvers/bodies/composite.py); <<part>> is a part's name
+body.point.mass:
+  lhs: 'm'
+body.point.com:
+  lhs: '\mathbf{p}_C'
+body.point.inertia:
+  lhs: '\mathbf{I}^{C}'
+body.part.mass.integral:
+  lhs: 'm_{\mathrm{<<part>>}}'
+body.part.mass.given:
+  lhs: 'm_{\mathrm{<<part>>}}'
+body.part.mass.point:
+  lhs: 'm_{\mathrm{<<part>>}}'
+body.part.attitude.rounded:
+  lhs: 'A_{\mathrm{<<part>>}}'
+body.part.attitude.floats:
+  lhs: 'A_{\mathrm{<<part>>}}'
+body.part.point:
+  lhs: '\mathbf{p}_{\mathrm{<<part>>}}'
+  rhs: '\mathbf{o}_{\mathrm{<<part>>}}'
+body.part.at_origin:
+  lhs: '\mathbf{p}_{\mathrm{<<part>>}}'
+  rhs: '\mathbf{o}_{\mathrm{<<part>>}}'
+body.part.own:
+  lhs: '\mathbf{c}_{\mathrm{<<part>>}}'
+body.part.inertia:
+  lhs: '\mathbf{I}_{\mathrm{<<part>>}}'
+body.part.center:
+  lhs: '\mathbf{p}_{\mathrm{<<part>>}}'
+  rhs: '\mathbf{o}_{\mathrm{<<part>>}} + \mathbf{c}_{\mathrm{<<part>>}}'
+body.part.center.rotated:
+  lhs: '\mathbf{p}_{\mathrm{<<part>>}}'
+  rhs: '\mathbf{o}_{\mathrm{<<part>>}} + A_{\mathrm{<<part>>}} \mathbf{c}_{\mathrm{<<part>>}}'
+body.part.rotated:
+  lhs: 'A_{\mathrm{<<part>>}} \mathbf{I}_{\mathrm{<<part>>}} A_{\mathrm{<<part>>}}^T'
+body.composite.mass:
+  lhs: 'm'
+  rhs: '<% for name, removed in parts %><% if removed %> - <% elif not loop.first %> + <% endif %>m_{\mathrm{<<name>>}}<% endfor %>'
+body.composite.com:
+  lhs: '\mathbf{p}_C'
+  rhs: '\frac{1}{m} \left(<% for name, removed in parts %><% if removed %> - <% elif not loop.first %> + <% endif %>m_{\mathrm{<<name>>}} \mathbf{p}_{\mathrm{<<name>>}}<% endfor %> \right)'
+body.part.same_centre:
+  lhs: '\mathbf{I}_{\mathrm{<<part>>}}^{C}'
+body.part.steiner:
+  lhs: '\mathbf{d}_{\mathrm{<<part>>}}'
+  rhs: '\mathbf{p}_{\mathrm{<<part>>}} - \mathbf{p}_C'
+body.part.shifted:
+  lhs: '\mathbf{I}_{\mathrm{<<part>>}}^{C}'
+  rhs: 'A_{\mathrm{<<part>>}} \mathbf{I}_{\mathrm{<<part>>}} A_{\mathrm{<<part>>}}^T + m_{\mathrm{<<part>>}} \left( \mathbf{d}_{\mathrm{<<part>>}}^T \mathbf{d}_{\mathrm{<<part>>}} I_{3 \times 3} - \mathbf{d}_{\mathrm{<<part>>}} \mathbf{d}_{\mathrm{<<part>>}}^T \right)'
+body.composite.inertia:
+  lhs: '\mathbf{I}^{C}'
+  rhs: '<% for name, removed in parts %><% if removed %> - <% elif not loop.first %> + <% endif %>\mathbf{I}_{\mathrm{<<name>>}}^{C}<% endfor %>'
+body.frame.R.rounded:
+  lhs: 'R_C^{<<frame>>}'
+body.frame.R.floats:
+  lhs: 'R_C^{<<frame>>}'
