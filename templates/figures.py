@@ -1,7 +1,8 @@
 """Figures: a robot in its zero configuration with its DH frames; a body with its frames.
 
 In: a Solution (robots: ``results["T0"]``, frame name -> 4x4 transform from the base; bodies:
-the shape, its dimensions, ``results["center_of_mass"]`` and the exercise's frames).
+the shape, its dimensions, ``results["center_of_mass"]`` and the exercise's frames; a
+composite's parts each in its pose, a removed part dashed, a point mass as a dot).
 Out: SVG or PDF bytes (matplotlib, Agg, deterministic: no dates, fixed ids), or None when
 there is nothing to draw (concept exercises, custom regions without frames).
 
@@ -62,9 +63,10 @@ def _new_axes():
     return figure, ax
 
 
-def _finish(figure, ax, points: np.ndarray) -> None:
+def _finish(figure, ax, points: np.ndarray, floor: float = 0.5) -> None:
+    """Equal axes around ``points``, at least ``floor`` either side (a body: its own size)."""
     low, high = points.min(axis=0), points.max(axis=0)
-    centre, half = (low + high) / 2, max(float((high - low).max()) / 2, 0.5)
+    centre, half = (low + high) / 2, max(float((high - low).max()) / 2, floor)
     for setter, middle in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
         setter(middle - half * 1.1, middle + half * 1.1)
     ax.set_box_aspect((1, 1, 1))
@@ -121,13 +123,31 @@ def _outline(body, values) -> list[np.ndarray]:
     return []
 
 
+def _pieces(body, values) -> tuple[list[tuple[np.ndarray, bool]], list[np.ndarray]]:
+    """(polyline in body coordinates, removed?) of the outline of a body or of each part of a
+    composite, each placed by its pose (x = position + A x_part); and the point masses."""
+    if body.shape == "point":
+        return [], [np.zeros(3)]
+    if body.shape != "composite":
+        return [(line, False) for line in _outline(body, values)], []
+    lines, points = [], []
+    for part in body.parts:
+        A = _numeric(part.attitude, values).reshape(3, 3)
+        position = _numeric(part.position, values).reshape(3)
+        if part.body.shape == "point":
+            points.append(position)
+        lines += [(position + line @ A.T, part.remove) for line in _outline(part.body, values)]
+    return lines, points
+
+
 def _body(solution):
     problem = solution.exercise.problem
     body = getattr(problem, "body", None)
     if body is None:
         return None
     values = _numbers(solution)
-    lines = _outline(body, values)
+    pieces, masses = _pieces(body, values)
+    lines = [line for line, _ in pieces]
     centre = solution.results.get("center_of_mass")
     centre = _numeric(centre, values).reshape(3) if centre is not None else np.zeros(3)
     frames = [("C", centre, np.eye(3))]
@@ -138,16 +158,19 @@ def _body(solution):
         else:
             origin = centre - R.T @ _numeric(frame.p_com, values).reshape(3)
         frames.append((frame.name, origin, R.T))   # frame axes in shape coordinates
-    if not lines and len(frames) == 1:
+    if not lines and not masses and len(frames) == 1:
         return None
-    points = np.vstack(lines + [f[1].reshape(1, 3) for f in frames])
+    points = np.vstack(lines + [f[1].reshape(1, 3) for f in frames] + [p.reshape(1, 3) for p in masses])
     reach = max(float(np.ptp(points, axis=0).max()), 1e-9)
     figure, ax = _new_axes()
-    for line in lines:
-        ax.plot(*line.T, color="#555555", linewidth=1.2)
+    for line, removed in pieces:   # a removed part (a hole) dashed
+        ax.plot(*line.T, color="#555555", linewidth=1.0 if removed else 1.2,
+                linestyle="--" if removed else "-")
+    for point in masses:
+        ax.scatter(*point, color="#222222", s=28, depthshade=False)
     for name, origin, axes in frames:
         _triad(ax, origin, axes, 0.25 * reach, name)
-    _finish(figure, ax, points)
+    _finish(figure, ax, points, floor=0.5 if body.shape != "composite" else 0.55 * reach)
     return figure
 
 

@@ -35,7 +35,7 @@ __all__ = ["tidy"]
 def tidy(expr: sp.Expr) -> sp.Expr:
     """``expr`` factored, with differences of squares joined and no minus before a sum."""
     expr = sp.sympify(expr)
-    if expr.has(sp.sin, sp.cos):
+    if any(f.free_symbols for f in expr.atoms(sp.sin, sp.cos)):   # of an angle symbol
         expr = sp.trigsimp(expr)
     expr = sp.factor(expr)
     numerator, denominator = sp.fraction(expr)
