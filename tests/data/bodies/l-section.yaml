@@ -5,13 +5,13 @@ kind: body
 title: {es: "Escuadra en L", en: "An L-shaped bracket"}
 statement:
   es: >-
-    Una escuadra de acero está formada por un bloque horizontal de a × t × w y un bloque
-    vertical de t × (b − t) × w apoyado sobre su extremo. El sistema del cuerpo tiene su
+    Una escuadra de acero está formada por un bloque horizontal de a x t x w y un bloque
+    vertical de t x (b - t) x w apoyado sobre su extremo. El sistema del cuerpo tiene su
     origen en la esquina exterior. Determinar el centro de masa y el tensor de inercia en él
     y en el sistema {E}, girado 30° alrededor de z.
   en: >-
-    A steel bracket is made of a horizontal block a × t × w and a vertical block
-    t × (b − t) × w standing on its end. The body frame has its origin at the outer corner.
+    A steel bracket is made of a horizontal block a x t x w and a vertical block
+    t x (b - t) x w standing on its end. The body frame has its origin at the outer corner.
     Find the centre of mass, the inertia tensor there and in frame {E}, turned 30° about z.
 body:
   shape: composite

@@ -5,12 +5,12 @@ kind: body
 title: {es: "Placa con agujero, masa en la punta y brazo", en: "A plate with a bore, a tip mass and an arm"}
 statement:
   es: >-
-    Una placa de espesor t y densidad ρ tiene un agujero pasante de radio r centrado en
+    Una placa de espesor t y densidad rho tiene un agujero pasante de radio r centrado en
     x = a/4; en su extremo x = a/2 lleva una masa puntual m_t y en su borde y = b/2 una
     varilla esbelta de masa m_r y longitud L, paralela al eje y. Determinar la masa, el
     centro de masa y el tensor de inercia en el centro de masa y en el sistema {1}.
   en: >-
-    A plate of thickness t and density ρ has a through bore of radius r centred at x = a/4;
+    A plate of thickness t and density rho has a through bore of radius r centred at x = a/4;
     its end x = a/2 carries a point mass m_t and its edge y = b/2 a slender rod of mass m_r
     and length L, parallel to the y axis. Find the mass, the centre of mass and the inertia
     tensor at the centre of mass and in frame {1}.

@@ -4,8 +4,8 @@ number: 3
 kind: body
 title: {es: "Cilindro hueco como diferencia de cilindros", en: "A hollow cylinder as a difference of cylinders"}
 statement:
-  es: "Un cilindro hueco de radios a < b y altura h, de densidad ρ, se obtiene quitando a un cilindro de radio b otro de radio a. Determinar su masa y su tensor de inercia en el centro de masa y en la base, con el eje y hacia abajo."
-  en: "A hollow cylinder of radii a < b and height h, density ρ, is a cylinder of radius b with a cylinder of radius a removed. Find its mass and its inertia tensor at the centre of mass and at its base, with the y axis turned down."
+  es: "Un cilindro hueco de radios a < b y altura h, de densidad rho, se obtiene quitando a un cilindro de radio b otro de radio a. Determinar su masa y su tensor de inercia en el centro de masa y en la base, con el eje y hacia abajo."
+  en: "A hollow cylinder of radii a < b and height h, density rho, is a cylinder of radius b with a cylinder of radius a removed. Find its mass and its inertia tensor at the centre of mass and at its base, with the y axis turned down."
 body:
   shape: composite
   parts:
