@@ -147,3 +147,34 @@ def test_rrr_arm_with_a_tool_force_agrees_with_pinocchio_at_its_state():
     np.testing.assert_allclose(G, gravity_vector(dh, q), atol=1e-9)
     assert G[0] == 0                                        # gravity does not load the vertical axis
     assert float(s.numeric["tool_wrench_torque"][0]) != 0   # the tool force does
+
+
+def test_disc_with_an_off_centre_hole_by_composite_bodies():
+    e, s = solved("c06-disc-with-hole.yaml")
+    R, r, h, d, rho = (S(e, n) for n in ("R", "r", "h", "d", "rho"))
+    m_disc, m_hole = rho * sp.pi * R**2 * h, rho * sp.pi * r**2 * h
+    assert sp.simplify(s.results["mass"] - (m_disc - m_hole)) == 0
+    assert same(s.results["center_of_mass"], [-r**2 * d / (R**2 - r**2), 0, 0])
+    Izz_O = m_disc * R**2 / 2 - (m_hole * r**2 / 2 + m_hole * d**2)
+    assert sp.simplify(s.results["inertia"]["O"][2, 2] - Izz_O) == 0
+    # 150 mm disc, 20 mm thick, a 40 mm hole 80 mm off centre: 10.3085 kg, x_C = -6.1244 mm
+    assert float(s.numeric["mass"]) == pytest.approx(7850 * np.pi * 0.02 * (0.15**2 - 0.04**2), rel=1e-12)
+    assert float(s.numeric["center_of_mass"][0]) == pytest.approx(-0.04**2 * 80 / (0.15**2 - 0.04**2), rel=1e-12)
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in COURSE.glob("*.yaml")))
+def test_every_course_exercise_renders_in_every_text_format(name):
+    from robodyn.templates.rendering import render_solution
+    _, s = solved(name)
+    for fmt in ("text", "md", "tex", "html"):
+        for lang in ("es", "en"):
+            assert render_solution(s, fmt, lang).strip()
+
+
+def test_the_course_has_ten_exercises_each_citing_its_source():
+    files = sorted(COURSE.glob("*.yaml"))
+    assert len(files) == 10
+    for path in files:
+        head = path.read_text(encoding="utf-8").split("\nid:")[0]
+        assert head.startswith("# Course exercise") and ("Source" in head or "Spong" in head
+                                                        or "Craig" in head), path.name
