@@ -119,6 +119,20 @@ def _factor_rank(factor: sp.Expr, joints: Mapping[sp.Symbol, str]) -> tuple:
     return (7, sp.default_sort_key(base))
 
 
+def _negative(term) -> bool:
+    return bool(term.as_coeff_Mul()[0].is_negative)
+
+
+def _positive_first(printer, expr) -> list | None:
+    """The terms of a sum that would open with a minus, positive ones first, as a teacher
+    writes them: b² − a², (z − h); None when the sum already opens with a positive term or
+    has none."""
+    terms = printer._as_ordered_terms(expr, order=None)
+    if not terms or not _negative(terms[0]) or all(_negative(t) for t in terms):
+        return None
+    return [t for t in terms if not _negative(t)] + [t for t in terms if _negative(t)]
+
+
 class LatexPrinter(_SympyLatexPrinter):
     """sympy's LaTeX printer with robodyn's notation.
 
@@ -188,6 +202,12 @@ class LatexPrinter(_SympyLatexPrinter):
 
     def _print_UnitText(self, expr):
         return unit_latex(expr.text)
+
+    def _print_Add(self, expr, order=None):
+        terms = _positive_first(self, expr)
+        if terms is None:
+            return super()._print_Add(expr, order)
+        return super()._print_Add(sp.Add(*terms, evaluate=False), order="none")
 
     def _print_Mul(self, expr):
         units = [a for a in expr.args if isinstance(a, UnitText)]
@@ -303,6 +323,12 @@ class UnicodePrinter(_SympyPrettyPrinter):
 
     def _print_UnitText(self, e):
         return prettyForm(unit_unicode(e.text))
+
+    def _print_Add(self, expr, order=None):
+        terms = _positive_first(self, expr)
+        if terms is None:
+            return super()._print_Add(expr, order)
+        return super()._print_Add(sp.Add(*terms, evaluate=False), order="none")
 
     def _print_Mul(self, product):
         units = [a for a in product.args if isinstance(a, UnitText)]
