@@ -40,6 +40,7 @@ from pathlib import Path
 from typing import Any
 
 from robodyn.solvers.exercise.model import Exercise
+from robodyn.solvers.exercise.yaml_source import read_descriptor
 from robodyn.solvers.steps import Solution
 from robodyn.solvers.time_limit import stage
 
@@ -304,16 +305,9 @@ def _read_own_file(path: Path, limit: int) -> bytes:
             raise PermissionError("the file belongs to someone else")
         if info.st_size > limit:
             raise ValueError(f"larger than {limit} bytes")
-        chunks, size = [], 0
-        while size <= limit:
-            chunk = os.read(descriptor, limit + 1 - size)
-            if not chunk:
-                break
-            chunks.append(chunk)
-            size += len(chunk)
+        data = read_descriptor(descriptor, limit)
     finally:
         os.close(descriptor)
-    data = b"".join(chunks)
     if len(data) > limit:
         raise ValueError(f"larger than {limit} bytes")
     return data

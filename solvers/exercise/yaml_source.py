@@ -84,21 +84,27 @@ def read_bytes(path: str | Path, limit: int = MAX_FILE_BYTES) -> bytes:
         raise ExerciseError(None, f"cannot be read ({error.strerror})", file=name) from None
     try:
         _check_regular(os.fstat(descriptor), name, limit)
-        chunks, size = [], 0
-        while size <= limit:
-            chunk = os.read(descriptor, limit + 1 - size)
-            if not chunk:
-                break
-            chunks.append(chunk)
-            size += len(chunk)
+        data = read_descriptor(descriptor, limit)
     except OSError as error:
         raise ExerciseError(None, f"cannot be read ({error.strerror})", file=name) from None
     finally:
         os.close(descriptor)
-    raw = b"".join(chunks)
-    if len(raw) > limit:
+    if len(data) > limit:
         raise _too_large(name, limit)
-    return raw
+    return data
+
+
+def read_descriptor(descriptor: int, limit: int) -> bytes:
+    """At most ``limit`` + 1 bytes of an open file (one more than allowed tells it is too
+    large without reading the rest)."""
+    chunks, size = [], 0
+    while size <= limit:
+        chunk = os.read(descriptor, limit + 1 - size)
+        if not chunk:
+            break
+        chunks.append(chunk)
+        size += len(chunk)
+    return b"".join(chunks)
 
 
 def _check_regular(info: os.stat_result, name: str, limit: int) -> None:
