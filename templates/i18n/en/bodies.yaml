@@ -4,7 +4,7 @@ sections:
   body.center_of_mass: "Centre of mass"
   body.inertia_com: "Inertia tensor at the centre of mass"
   body.frames: "Change of reference frame"
-  body.numeric: "Numeric values"
+  body.numeric: "Numerical values"
   body.parts: "Parts of the body"
 steps:
   body.volume_element.cartesian: "We integrate over the volume of the body in Cartesian coordinates, with the volume element:"
