@@ -25,7 +25,8 @@ from sympy.printing.pretty.pretty_symbology import pretty_symbol
 from sympy.printing.str import StrPrinter
 
 from robodyn.templates.messages import catalog, fill
-from robodyn.templates.notation import _factor_rank, _trig_subscript, joint_indices, latex, symbol_parts
+from robodyn.templates.notation import joint_indices, latex
+from robodyn.templates.notation_rules import factor_rank, symbol_parts, trig_subscript
 
 if TYPE_CHECKING:  # only read here (and the checking package imports this module)
     from robodyn.solvers.checking.diagnosis import Diagnosis
@@ -219,7 +220,7 @@ class _LinePrinter(StrPrinter):
         return _decimal(e) or f"{e.p}/{e.q}"
 
     def _trig(self, e, letter):
-        sub = _trig_subscript(e.args[0], self._joints)
+        sub = trig_subscript(e.args[0], self._joints)
         if sub is not None:
             return pretty_symbol(f"{letter}_{sub}")
         return f"{type(e).__name__}({self._print(e.args[0])})"
@@ -242,7 +243,7 @@ class _LinePrinter(StrPrinter):
         sign = "-" if coefficient < 0 else ""
         coefficient = abs(coefficient)
         numerator, denominator = [], []
-        for factor in sorted(sp.Mul.make_args(rest), key=lambda f: _factor_rank(f, self._joints)):
+        for factor in sorted(sp.Mul.make_args(rest), key=lambda f: factor_rank(f, self._joints)):
             base, exponent = factor.as_base_exp()
             if exponent.is_Number and exponent < 0:
                 denominator.append(base ** -exponent)

@@ -4,7 +4,7 @@ In: sympy expressions, matrices and the display nodes of :mod:`robodyn.solvers.u
 the joint variables of the robot (``{theta2: "2", ...}``) so that ``cos(theta2 + theta3)``
 prints as ``c_{23}``. Out: LaTeX strings (``latex``) or terminal text (``unicode``).
 
-Symbol names follow one rule (:func:`symbol_parts`): a ``_dot``/``_ddot`` suffix is a time
+Symbol names follow one rule (:func:`~robodyn.templates.notation_rules.symbol_parts`): a ``_dot``/``_ddot`` suffix is a time
 derivative; a Greek name or a single leading letter is the base; the rest is the subscript
 (``theta2`` -> θ₂, ``Ixx1`` -> I_{xx1}, ``Le`` -> L_e, ``m1`` -> m₁).
 
@@ -16,7 +16,6 @@ derivative; a Greek name or a single leading letter is the base; the rest is the
 
 from __future__ import annotations
 
-import re
 from typing import Mapping
 
 import sympy as sp
@@ -28,110 +27,15 @@ from sympy.printing.pretty.pretty_symbology import pretty_symbol
 from sympy.printing.pretty.stringpict import prettyForm
 
 from robodyn.solvers.exercise.abbreviations import joint_indices
-from robodyn.solvers.expressions.greek import GREEK, PARSER_NAMES
+from robodyn.solvers.expressions.greek import GREEK
 from robodyn.solvers.unevaluated import CrossProduct
+from robodyn.templates.notation_rules import factor_rank, positive_first, symbol_latex, symbol_parts, trig_subscript
 from robodyn.templates.units_text import UNIT_SPACE, UnitText, unit_latex, unit_unicode
 
 __all__ = [
     "LatexPrinter", "UnicodePrinter", "latex", "unicode", "symbol_parts", "symbol_latex",
     "joint_indices", "unicode_block", "GREEK",
 ]
-
-# Longest first, so that "theta" wins over "eta".
-_GREEK_BY_LENGTH = sorted(GREEK, key=len, reverse=True)
-_DERIVATIVES = (("_ddot", 2), ("_dot", 1))
-
-
-def symbol_parts(name: str) -> tuple[str, str, int]:
-    """Split a symbol name into (base, subscript, number of time derivatives).
-
-    >>> symbol_parts("theta2_dot"), symbol_parts("Ixx1"), symbol_parts("Le"), symbol_parts("rho")
-    (('theta', '2', 1), ('I', 'xx1', 0), ('L', 'e', 0), ('rho', '', 0))
-    """
-    dots = 0
-    for suffix, count in _DERIVATIVES:
-        if name.endswith(suffix) and len(name) > len(suffix):
-            name, dots = name[: -len(suffix)], count
-            break
-    if "_" in name:
-        base, _, sub = name.partition("_")
-        if base:
-            return base, sub.replace("_", ""), dots
-    for greek in _GREEK_BY_LENGTH:
-        rest = name[len(greek):]
-        # A Greek base only when what follows is an index, so "pix" stays p_{ix}.
-        if name.startswith(greek) and (not rest or rest[0].isdigit()):
-            return greek, rest, dots
-    return name[:1], name[1:], dots
-
-
-# A Greek command only where the parser reads it back as the same symbol: it reads
-# ``\vartheta`` as theta and refuses ``\Pi``, so the symbols vartheta and Pi print as their
-# names (``vartheta``, ``Pi``), which it reads back as themselves.
-_PRINTED_GREEK = frozenset(name for name in GREEK if PARSER_NAMES.get(name) == name)
-
-
-def _base_latex(base: str) -> str:
-    return "\\" + base if base in _PRINTED_GREEK else base
-
-
-def symbol_latex(name: str, *, bold: bool = False) -> str:
-    r"""The textbook LaTeX of a symbol name: ``theta2_ddot`` -> ``\ddot{\theta}_{2}``."""
-    base, sub, dots = symbol_parts(name)
-    tex = _base_latex(base)
-    if bold:
-        tex = rf"\mathbf{{{tex}}}"
-    if dots:
-        tex = rf"\{'d' * dots}ot{{{tex}}}"
-    if sub:
-        tex += f"_{{{sub}}}"
-    return tex
-
-
-def _trig_subscript(argument: sp.Expr, joints: Mapping[sp.Symbol, str]) -> str | None:
-    """``"23"`` for theta2 + theta3 when both are joints; None when plain notation is due."""
-    terms = sp.Add.make_args(argument)
-    if not joints or not all(term in joints for term in terms):
-        return None
-    return "".join(sorted((joints[term] for term in terms), key=int))
-
-
-def _factor_rank(factor: sp.Expr, joints: Mapping[sp.Symbol, str]) -> tuple:
-    """Where a factor goes in a textbook product: numbers, masses, other constants, sums,
-    joint rates (q̇ then q̈), then sines and cosines, each group by joint index."""
-    base = factor.base if factor.is_Pow else factor
-    if base.is_Number:
-        return (0, "")
-    if base.is_NumberSymbol:
-        return (0, str(base))
-    if isinstance(base, (sp.sin, sp.cos)):
-        sub = _trig_subscript(base.args[0], joints)
-        return (6, sub or "", 0 if isinstance(base, sp.sin) else 1, sp.default_sort_key(base))
-    if base.is_Symbol:
-        stem, sub, dots = symbol_parts(base.name)
-        if dots:
-            return (4 + dots // 2, sub, dots)
-        if stem == "m":
-            return (1, sub)
-        return (2, sp.default_sort_key(base))
-    if base.is_Add:
-        return (3, sp.default_sort_key(base))
-    return (7, sp.default_sort_key(base))
-
-
-def _negative(term) -> bool:
-    return bool(term.as_coeff_Mul()[0].is_negative)
-
-
-def _positive_first(printer, expr) -> list | None:
-    """The terms of a sum that would open with a minus, positive ones first, as a teacher
-    writes them: b² − a², (z − h); None when the sum already opens with a positive term or
-    has none."""
-    terms = printer._as_ordered_terms(expr, order=None)
-    if not terms or not _negative(terms[0]) or all(_negative(t) for t in terms):
-        return None
-    return [t for t in terms if not _negative(t)] + [t for t in terms if _negative(t)]
-
 
 class LatexPrinter(_SympyLatexPrinter):
     """sympy's LaTeX printer with robodyn's notation.
@@ -160,7 +64,7 @@ class LatexPrinter(_SympyLatexPrinter):
         return symbol_latex(expr.name, bold=cols == 1 and rows != 1)
 
     def _trig(self, expr, letter: str, exp=None):
-        sub = _trig_subscript(expr.args[0], self._joints)
+        sub = trig_subscript(expr.args[0], self._joints)
         if sub is None:
             # sympy's own trig printing would dispatch back here: write \cos{\left(x \right)}.
             name = r"\%s" % type(expr).__name__
@@ -188,7 +92,7 @@ class LatexPrinter(_SympyLatexPrinter):
         return self._print(factor)
 
     def _product_tex(self, factors) -> str:
-        factors = sorted(factors, key=lambda f: _factor_rank(f, self._joints))
+        factors = sorted(factors, key=lambda f: factor_rank(f, self._joints))
         parts = [self._factor_tex(f) for f in factors]
         tex = ""
         for previous, part in zip([None] + factors[:-1], parts):
@@ -204,7 +108,7 @@ class LatexPrinter(_SympyLatexPrinter):
         return unit_latex(expr.text)
 
     def _print_Add(self, expr, order=None):
-        terms = _positive_first(self, expr)
+        terms = positive_first(self, expr)
         if terms is None:
             return super()._print_Add(expr, order)
         return super()._print_Add(sp.Add(*terms, evaluate=False), order="none")
@@ -311,7 +215,7 @@ class UnicodePrinter(_SympyPrettyPrinter):
     _print_Dummy = _print_Symbol
 
     def _trig(self, e, letter):
-        sub = _trig_subscript(e.args[0], self._joints)
+        sub = trig_subscript(e.args[0], self._joints)
         if sub is not None:
             return prettyForm(pretty_symbol(f"{letter}_{sub}"))
         # Built by hand: sympy would print the name through _print_Symbol ("cₒₛ").
@@ -325,7 +229,7 @@ class UnicodePrinter(_SympyPrettyPrinter):
         return prettyForm(unit_unicode(e.text))
 
     def _print_Add(self, expr, order=None):
-        terms = _positive_first(self, expr)
+        terms = positive_first(self, expr)
         if terms is None:
             return super()._print_Add(expr, order)
         return super()._print_Add(sp.Add(*terms, evaluate=False), order="none")
@@ -337,7 +241,7 @@ class UnicodePrinter(_SympyPrettyPrinter):
             return prettyForm(*rest.right(" " + unit_unicode(units[0].text)))
         if not product.is_commutative:
             return super()._print_Mul(product)
-        factors = sorted(sp.Mul.make_args(product), key=lambda f: _factor_rank(f, self._joints))
+        factors = sorted(sp.Mul.make_args(product), key=lambda f: factor_rank(f, self._joints))
         # order "none" makes sympy keep the textbook order given here.
         saved, self._settings["order"] = self._settings["order"], "none"
         try:

@@ -27,14 +27,15 @@ from __future__ import annotations
 
 import sympy as sp
 from sympy.core.mul import _keep_coeff
-from sympy.core.mul import _keep_coeff
+
+from robodyn.solvers.expressions.numbers import as_sympy
 
 __all__ = ["tidy"]
 
 
 def tidy(expr: sp.Expr) -> sp.Expr:
     """``expr`` factored, with differences of squares joined and no minus before a sum."""
-    expr = sp.sympify(expr)
+    expr = as_sympy(expr)   # a solver's value (sympy or a plain number), never text
     if any(f.free_symbols for f in expr.atoms(sp.sin, sp.cos)):   # of an angle symbol
         expr = sp.trigsimp(expr)
     expr = sp.factor(expr)

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Mapping
 import sympy as sp
 
 from robodyn.solvers.exercise import model as m
+from robodyn.solvers.expressions.numbers import as_sympy
 
 if TYPE_CHECKING:
     from robodyn.solvers.exercise.field_reader import FieldReader
@@ -43,7 +44,7 @@ def _positive(r: FieldReader, path: tuple, what: str, expr: sp.Expr | None,
               subs: Mapping | None = None) -> None:
     if expr is None or (subs and expr in subs):
         return   # a size given by a value is checked where the value is read (values.<name>)
-    value = sp.sympify(expr).subs(subs) if subs else expr
+    value = as_sympy(expr).subs(subs) if subs else expr
     if value.free_symbols:
         if subs is None and value.is_positive is False:
             raise _sign_error(r, path, what, expr, None)

@@ -15,6 +15,7 @@ from typing import Mapping
 import sympy as sp
 
 from robodyn.solvers.exercise.model import Robot, RobotState
+from robodyn.solvers.expressions.numbers import as_sympy
 from robodyn.solvers.robots.symbols import by_name
 from robodyn.solvers.steps import Step, section
 
@@ -34,7 +35,7 @@ def state_mapping(robot: Robot, values: Mapping, state: RobotState) -> dict[str,
 
 def number(expr, named: Mapping[str, sp.Expr]) -> sp.Float:
     """``expr`` with ``named`` put in, as a double-precision Float (exact until the end)."""
-    expr = sp.sympify(expr) if not isinstance(expr, sp.Basic) else expr
+    expr = as_sympy(expr)   # a result (sympy or a plain number), never text
     mapping = {s: named[s.name] for s in expr.free_symbols if s.name in named}
     value = sp.N(expr.xreplace(mapping), 30)
     if value.free_symbols or not value.is_real:

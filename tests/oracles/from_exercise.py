@@ -7,16 +7,16 @@ centres of mass, inertias, tool and wrench); every dynamics computation stays Pi
 from __future__ import annotations
 
 import numpy as np
-import sympy as sp
 
 from oracles.pinocchio_dh import DHLink, DHRobot
+from robodyn.solvers.expressions.numbers import as_sympy
 from robodyn.solvers.robots.symbols import by_name, substitute
 
 __all__ = ["oracle_of", "armature_of", "state_of"]
 
 
 def _float(x, named) -> float:
-    return float(substitute(sp.sympify(x), named))
+    return float(substitute(as_sympy(x), named))
 
 
 def oracle_of(exercise):
