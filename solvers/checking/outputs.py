@@ -55,25 +55,11 @@ def check_outputs(gradebook: Path | None, feedback: Path | None, inputs: Iterabl
     inputs = [Path(p).resolve() for p in inputs]
     suffixes = tuple(feedback_suffixes)
     if class_report is not None:
-        try:
-            check_output_path(class_report, protect=inputs)
-        except OutputError as error:
-            raise OutputError(f"{error}; the class report must be a regular file or a new path") from None
-        target = Path(class_report).resolve()
-        if feedback is not None and _inside(target, Path(feedback).resolve()):
-            raise OutputError(f"{class_report}: the class report cannot be inside the feedback folder "
-                              f"{feedback} (it is replaced as a whole)")
+        target = _file_output(class_report, "class report", feedback, inputs)
         if gradebook is not None and Path(gradebook).resolve() == target:
             raise OutputError(f"{class_report}: the class report and the gradebook are one path")
     if gradebook is not None:
-        try:
-            check_output_path(gradebook, protect=inputs)   # an input, a folder, a device, a FIFO
-        except OutputError as error:
-            raise OutputError(f"{error}; the gradebook must be a regular file or a new path") from None
-        target = Path(gradebook).resolve()
-        if feedback is not None and _inside(target, Path(feedback).resolve()):
-            raise OutputError(f"{gradebook}: the gradebook cannot be inside the feedback folder "
-                              f"{feedback} (it is replaced as a whole)")
+        _file_output(gradebook, "gradebook", feedback, inputs)
     if feedback is not None:
         folder = Path(feedback).resolve()
         if any(_inside(p, folder) for p in inputs):
@@ -138,3 +124,17 @@ def write_folder(folder: str | Path, files: Mapping[str, str | bytes]) -> list[P
         if temporary is not None:
             shutil.rmtree(temporary, ignore_errors=True)
     return [folder / name for name in files]
+
+
+def _file_output(path: Path, what: str, feedback: Path | None, inputs: list[Path]) -> Path:
+    """One output file (the gradebook, the class report): not an input, a folder, a device
+    or a FIFO, and not inside the feedback folder (replaced as a whole). Its resolved path."""
+    try:
+        check_output_path(path, protect=inputs)
+    except OutputError as error:
+        raise OutputError(f"{error}; the {what} must be a regular file or a new path") from None
+    target = Path(path).resolve()
+    if feedback is not None and _inside(target, Path(feedback).resolve()):
+        raise OutputError(f"{path}: the {what} cannot be inside the feedback folder "
+                          f"{feedback} (it is replaced as a whole)")
+    return target

@@ -90,8 +90,6 @@ def _frames(r: FieldReader) -> tuple[m.Frame, ...]:
     return tuple(frames)
 
 
-
-
 def _body_values(r: FieldReader, body: m.Body) -> dict[sp.Symbol, m.Quantity]:
     p = ("values",)
     values = r.get(p)
