@@ -30,7 +30,7 @@ from robodyn.solvers.bodies.steiner import steiner_term
 from robodyn.solvers.checking.keys import AnswerKey
 from robodyn.solvers.checking.sampler import Sampler
 from robodyn.solvers.checking.targets import Target, resolve
-from robodyn.solvers.robots.matrix_form import christoffel_C
+from robodyn.solvers.robots.matrix_form import christoffel_C, mass_matrix_rate
 
 __all__ = ["StudentWork", "FollowThrough", "follow_through", "numeric_follow_through", "departure",
            "upstream"]
@@ -313,8 +313,7 @@ def _coriolis(key: AnswerKey, frame, values) -> Any:
 
 
 def _mdot(key: AnswerKey, frame, values) -> Any:
-    M = values["M"]
-    return sp.ImmutableMatrix(sum((sp.diff(M, q) * qd for q, qd in zip(key.q, key.qd)), sp.zeros(*M.shape)))
+    return mass_matrix_rate(values["M"], key.q, key.qd)
 
 
 def _torques(key: AnswerKey, frame, values) -> Any:

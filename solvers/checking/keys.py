@@ -84,8 +84,8 @@ def build_key(exercise: Exercise, solution: Solution) -> AnswerKey:
             M = results["M"]
             mdot = results.get("Mdot")
             if mdot is None:
-                mdot = sp.ImmutableMatrix(sum((M.diff(qi) * vi for qi, vi in zip(q, qd)),
-                                              sp.zeros(*M.shape)))
+                from robodyn.solvers.robots.matrix_form import mass_matrix_rate
+                mdot = mass_matrix_rate(M, q, qd)
     elif isinstance(problem, BodyProblem):
         units = dict(problem.units)
         variants = _inertia_variants(problem, results)

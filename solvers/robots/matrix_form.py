@@ -23,7 +23,7 @@ from robodyn.solvers.robots.drive import model_key
 from robodyn.solvers.robots.simplify import readable_matrix, vanishes
 from robodyn.solvers.steps import Step, section
 
-__all__ = ["Factorization", "factorize", "christoffel_C", "mass_matrix_from_tau"]
+__all__ = ["Factorization", "factorize", "christoffel_C", "mass_matrix_rate", "mass_matrix_from_tau"]
 
 
 @dataclass(frozen=True)
@@ -42,6 +42,11 @@ class Factorization:
 def mass_matrix_from_tau(tau: sp.MatrixBase, qdd) -> sp.ImmutableMatrix:
     """M_ij = ∂τ_i/∂q̈_j (τ is linear in q̈)."""
     return sp.ImmutableMatrix(len(tau), len(qdd), lambda i, j: sp.diff(tau[i], qdd[j]))
+
+
+def mass_matrix_rate(M: sp.MatrixBase, q, qd) -> sp.ImmutableMatrix:
+    """Ṁ = Σ_i ∂M/∂q_i q̇_i."""
+    return sp.ImmutableMatrix(sum((sp.diff(M, qi) * vi for qi, vi in zip(q, qd)), sp.zeros(*M.shape)))
 
 
 def christoffel_C(M: sp.MatrixBase, q, qd) -> sp.ImmutableMatrix:
@@ -83,7 +88,7 @@ def factorize(robot: Robot, tau: sp.MatrixBase, M: sp.MatrixBase | None = None,
     Mdot = S = skew = None
     if skew_symmetry:
         n = len(q)
-        Mdot = tidy(sum((sp.diff(M, q[i]) * qd[i] for i in range(n)), sp.zeros(n, n)))
+        Mdot = tidy(mass_matrix_rate(M, q, qd))
         S = tidy(Mdot - 2 * C)
         skew = all(vanishes(S[i, j] + S[j, i]) for i in range(n) for j in range(i, n))
         steps += [Step("fact.Mdot", {}, (Mdot,)), Step("fact.Mdot_minus_2C", {}, (S,)),
