@@ -25,7 +25,7 @@ import sympy as sp
 from robodyn.solvers.errors import ExpressionError
 from robodyn.solvers.expressions.trig import reduce_sin_squares
 
-__all__ = ["Diagnosis", "diagnose", "term_diagnoses", "diagnose_matrix", "diagnose_numbers",
+__all__ = ["Diagnosis", "WrittenUnit", "diagnose", "term_diagnoses", "diagnose_matrix", "diagnose_numbers",
            "entries_only", "parse_diagnosis", "shape_diagnosis"]
 
 # More wrong terms than this are summarised ("and 5 more terms") rather than listed.
@@ -265,9 +265,29 @@ def diagnose_matrix(answer: sp.MatrixBase, expected: sp.MatrixBase, right: Seque
     return found
 
 
+@dataclass(frozen=True)
+class WrittenUnit:
+    """A numeric answer's numbers as written (before its unit is converted), the unit written
+    and the key's unit for that quantity."""
+
+    numbers: tuple[complex, ...]
+    unit: str
+    key_unit: str
+
+
+def _close(a: complex, k: complex, tolerance: float) -> bool:
+    return abs(a - k) <= tolerance * abs(k)
+
+
 def diagnose_numbers(values: Sequence[complex], wanted: Sequence[complex], right: Sequence[bool],
-                     target) -> list[Diagnosis]:
-    """Wrong numbers: a sign, a power of ten (units?), or just the value expected."""
+                     target, tolerance: float = 1e-3, written: WrittenUnit | None = None) -> list[Diagnosis]:
+    """Wrong numbers: only the unit (the numbers as written are the key's in the key's unit),
+    the sign, exactly a power of ten (units?), or just the value expected; "exactly" is
+    within ``tolerance``, relative."""
+    if written is not None and all(_close(a, k, tolerance) for a, k in zip(written.numbers, wanted)):
+        first = next(n for n, ok in enumerate(right) if not ok)
+        return [Diagnosis("unit_off", data={"got": written.numbers[first].real, "unit": written.unit,
+                                            "expected": wanted[first].real, "key_unit": written.key_unit})]
     found = []
     many = len(wanted) > 1
     shape = target.value.shape if many else (1, 1)
@@ -280,10 +300,10 @@ def diagnose_numbers(values: Sequence[complex], wanted: Sequence[complex], right
             ratio = (a / k).real if k != 0 and a != 0 else 0.0
         if ratio and np.isfinite(ratio):
             exponent = round(np.log10(abs(ratio)))
-            if abs(ratio + 1) < 0.005:
+            if abs(ratio + 1) <= tolerance:
                 found.append(Diagnosis("sign", entry=entry, data=extra))
                 continue
-            if exponent and abs(abs(ratio) / 10.0 ** exponent - 1) < 0.005:
+            if exponent and ratio > 0 and abs(ratio / 10.0 ** exponent - 1) <= tolerance:
                 found.append(Diagnosis("power_of_ten", entry=entry, data={**extra, "exponent": exponent}))
                 continue
         found.append(Diagnosis("numeric_value", entry=entry,

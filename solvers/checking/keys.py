@@ -51,6 +51,8 @@ class AnswerKey:
     steiner_mass: Any = None                # the mass in the Steiner term of a body's frames
     values_si: dict = field(default_factory=dict)   # symbol -> its value in SI (numeric follow-through)
     departures: dict[str, Any] = field(default_factory=dict)   # result path -> departure.Departure (its step)
+    tolerance: float | None = None          # the exercise's ``tolerance`` for numeric.<path> items
+    item_tolerances: dict[str, float] = field(default_factory=dict)   # numeric item path -> tolerance
 
     def item_points(self, item: str) -> float:
         return float(self.points.get(item, 1))
@@ -97,7 +99,9 @@ def build_key(exercise: Exercise, solution: Solution) -> AnswerKey:
                      revolute=revolute, units=units, variants=variants, Mdot=mdot, qdd=qdd,
                      partial=exercise.grading.partial, follow_through=exercise.grading.follow_through,
                      depends=dict(exercise.grading.depends), frames=frames, steiner_mass=steiner_mass,
-                     values_si=values_si, departures=departures(solution))
+                     values_si=values_si, departures=departures(solution),
+                     tolerance=exercise.grading.tolerance,
+                     item_tolerances=dict(exercise.grading.item_tolerances))
 
 
 def _plain(mapping: Mapping) -> dict:

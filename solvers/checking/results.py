@@ -35,7 +35,8 @@ class Settings:
     file_seconds: float = 60.0         # one answer file (or one student of a class CSV); beyond
                                        # it the file's remaining answers are invalid
     relative_tolerance: float = 1e-8
-    numeric_tolerance: float = 0.005   # answers of numeric.<path> are rounded
+    numeric_tolerance: float = 1e-3    # relative, for answers of numeric.<path> (they are rounded);
+                                       # an exercise's ``tolerance`` overrides it
     points: int = 6
     latex_answers: bool = False        # keep each parsed answer (feedback documents show it in LaTeX)
 

@@ -1,4 +1,4 @@
-"""How an exercise is graded: ``points``, ``partial``, ``follow_through`` and ``depends``.
+"""How an exercise is graded: ``points``, ``partial``, ``follow_through``, ``depends`` and ``tolerance``.
 
 These top-level keys belong to every exercise kind (docs/exercise-format.md#grading):
 
@@ -11,7 +11,11 @@ These top-level keys belong to every exercise kind (docs/exercise-format.md#grad
   follow-through off);
 - ``depends``: result -> the results it is computed from, overriding the kind's default
   chain (:data:`~robodyn.solvers.exercise.model.FOLLOW_THROUGH_RELATIONS`); a relation
-  can only be one that robodyn knows how to recompute, ``[]`` removes it.
+  can only be one that robodyn knows how to recompute, ``[]`` removes it;
+- ``tolerance``: the relative tolerance of the ``numeric.<path>`` answers, a number for the
+  whole exercise (``tolerance: 0.01``) or a mapping item path -> number, like ``points``
+  (``tolerance: {numeric.mass: 0.01}``); each strictly between 0 and 1 (default 1e-3,
+  :class:`~robodyn.solvers.checking.results.Settings`).
 """
 
 from __future__ import annotations
@@ -21,7 +25,8 @@ from robodyn.solvers.exercise.field_reader import FieldReader
 
 __all__ = ["GRADING_KEYS", "read_grading"]
 
-GRADING_KEYS = ("points", "partial", "follow_through", "depends")
+GRADING_KEYS = ("points", "partial", "follow_through", "depends", "tolerance")
+_TOLERANCE_HINT = "e.g. tolerance: 0.01 (1 %) or tolerance: {numeric.mass: 0.01}"
 
 
 def read_grading(r: FieldReader, kind: str) -> m.Grading:
@@ -39,8 +44,35 @@ def read_grading(r: FieldReader, kind: str) -> m.Grading:
     depends = {result: tuple(deps) for result, deps in relations.items()}
     if "depends" in top:
         depends.update(_depends(r, relations))
+    tolerance, item_tolerances = _tolerance(r) if "tolerance" in top else (None, {})
     return m.Grading(points=points, partial=partial, follow_through=follow,
-                     depends={result: deps for result, deps in depends.items() if deps})
+                     depends={result: deps for result, deps in depends.items() if deps},
+                     tolerance=tolerance, item_tolerances=item_tolerances)
+
+
+def _tolerance(r: FieldReader) -> tuple[float | None, dict[str, float]]:
+    """``tolerance: 0.01`` -> (0.01, {}); ``tolerance: {numeric.mass: 0.01}`` -> (None, {...})."""
+    value = r.get(("tolerance",))
+    if not isinstance(value, dict):
+        if isinstance(value, (list, bool)) or value is None:
+            raise r.error(("tolerance",), "expected a number or a mapping item: tolerance",
+                          hint=_TOLERANCE_HINT)
+        return _fraction(r, ("tolerance",)), {}
+    found = {}
+    for item in value:
+        if not str(item).startswith("numeric."):
+            raise r.error(("tolerance", item), f"{item} is not a numeric item: a tolerance applies "
+                                               "to numeric.<path> answers", hint=_TOLERANCE_HINT)
+        found[str(item)] = _fraction(r, ("tolerance", item))
+    return None, found
+
+
+def _fraction(r: FieldReader, path: tuple) -> float:
+    number = float(r.number(path))
+    if not 0 < number < 1:
+        raise r.error(path, f"{number:g} is not a relative tolerance between 0 and 1 (both excluded)",
+                      hint=_TOLERANCE_HINT)
+    return number
 
 
 def _points(r: FieldReader) -> dict[str, float]:

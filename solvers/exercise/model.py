@@ -280,10 +280,13 @@ class Grading:
     partial: Literal["terms", "entries", "none"] = "terms"
     follow_through: float = 1.0
     depends: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    tolerance: float | None = None        # relative tolerance of the numeric.<path> items
+    item_tolerances: Mapping[str, float] = field(default_factory=dict)   # numeric item path -> tolerance
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
         object.__setattr__(self, "depends", MappingProxyType(dict(self.depends)))
+        object.__setattr__(self, "item_tolerances", MappingProxyType(dict(self.item_tolerances)))
 
     __reduce__ = reduce_frozen   # MappingProxyType does not pickle
 

@@ -20,4 +20,4 @@ def test_reports_and_settings_pickle_for_the_workers():
     report = CheckReport((StudentResult("A1", "Ana", "a.yaml", ()),), (FileError("b.yaml", 3, "bad"),))
     assert pickle.loads(pickle.dumps(report)) == report
     assert str(report.errors[0]) == "b.yaml:3: bad"
-    assert Settings().answer_seconds == 2.0 and Settings().numeric_tolerance == 0.005
+    assert Settings().answer_seconds == 2.0 and Settings().numeric_tolerance == 1e-3
