@@ -31,6 +31,13 @@ class CheckFormat(str, Enum):
     json = "json"
 
 
+class GradebookFormat(str, Enum):
+    csv = "csv"
+    json = "json"
+    moodle = "moodle"
+    canvas = "canvas"
+
+
 
 
 def register(app: typer.Typer) -> None:
@@ -41,7 +48,9 @@ def register(app: typer.Typer) -> None:
     def check(
         answers: Annotated[List[Path], typer.Argument(help="Answer files (YAML, one per student, or class CSV) or folders of them.")],
         key: Annotated[List[Path], typer.Option("--key", "-k", help="An exercise file or folder (searched recursively): the answer key, solved once. Repeat it for more: --key A --key B.")] = [],  # noqa: B006
-        gradebook: Annotated[Optional[Path], typer.Option("--gradebook", help="Write a CSV: student_id, student_name, exercise, item, verdict, score, max_score.")] = None,
+        gradebook: Annotated[Optional[Path], typer.Option("--gradebook", help="Write the gradebook (--gradebook-format; default a CSV: student_id, student_name, exercise, item, verdict, score, max_score).")] = None,
+        gradebook_format: Annotated[GradebookFormat, typer.Option("--gradebook-format", help="csv: one row per item (default); json: the same rows as objects; moodle, canvas: those platforms' grade import CSV, one row per student, one column per exercise and a total.")] = GradebookFormat.csv,
+        columns: Annotated[Optional[Path], typer.Option("--columns", help="A YAML column map for class CSVs exported from an LMS quiz (one row per student, one column per question): which column is the id, the name, and which item each column holds.")] = None,
         feedback: Annotated[Optional[Path], typer.Option("--feedback", help="Folder for the feedback documents of each student (<student_id>.md, .html, .pdf), replaced as a whole.")] = None,
         feedback_format: Annotated[List[str], typer.Option("--feedback-format", help="Formats of the feedback documents: md, html, pdf (repeat the option or give a comma list; default md).")] = [],  # noqa: B006
         reveal: Annotated[bool, typer.Option("--reveal", help="Show the key's value at the step where a wrong answer departs (default: the step is named, the value is not shown).")] = False,
@@ -73,7 +82,14 @@ def register(app: typer.Typer) -> None:
             if not files:
                 raise ExerciseError(None, "no answer files found in " + ", ".join(map(str, answers)),
                                     hint="answer files are .yaml with 'student:' or .csv")
-            inputs = [*files, *key_files(key)]
+            if gradebook is None and gradebook_format is not GradebookFormat.csv:
+                raise typer.BadParameter("give --gradebook FILE to write the gradebook in",
+                                         param_hint="'--gradebook-format'")
+            inputs = [*files, *key_files(key), *([columns] if columns is not None else [])]
+            column_map = None
+            if columns is not None:
+                from robodyn.solvers.checking.column_map import read_column_map
+                column_map = read_column_map(columns)
             formats = _feedback_formats(feedback_format, FEEDBACK_FORMATS)
             check_outputs(gradebook, feedback, inputs, feedback_suffixes=[f".{f}" for f in formats],
                           class_report=class_report)
@@ -82,11 +98,11 @@ def register(app: typer.Typer) -> None:
                 raise ExerciseError(None, "no exercise files found in " + ", ".join(map(str, key)),
                                     hint="--key takes exercise .yaml files or folders of them")
             with _progress() as advance:
-                report = check_batch(files, keys, jobs=jobs, progress=advance,
+                report = check_batch(files, keys, jobs=jobs, progress=advance, columns=column_map,
                                      settings=Settings(latex_answers=feedback is not None))
             with stage("writing the outputs"):
                 if gradebook is not None:
-                    write_gradebook(gradebook, report, protect=inputs)
+                    write_gradebook(gradebook, report, protect=inputs, format=gradebook_format.value)
                 if feedback is not None:
                     with _progress("feedback PDF") as advance:
                         write_feedback(feedback, report, lang.value, protect=inputs, formats=formats,

@@ -39,6 +39,7 @@ class StudentAnswers:
     name: str
     source: str
     items: tuple[AnswerItem, ...]
+    email: str = ""          # optional; the LMS gradebooks identify students by it
 
 
 @dataclass(frozen=True)

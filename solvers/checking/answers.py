@@ -79,13 +79,15 @@ def failure_reason(error: BaseException) -> str:
     return f"unexpected {type(error).__name__}"
 
 
-def read_answers(path: str | Path) -> tuple[list[StudentAnswers], list[FileError]]:
-    """Read one answer file (YAML or CSV, chosen by suffix); never raises for bad content."""
+def read_answers(path: str | Path, columns=None) -> tuple[list[StudentAnswers], list[FileError]]:
+    """Read one answer file (YAML or CSV, chosen by suffix); never raises for bad content. A
+    CSV is read through ``columns`` (a :class:`~robodyn.solvers.checking.column_map.ColumnMap`)
+    when one is given."""
     path = Path(path)
     name = str(path)
     try:
         with time_limit(READ_SECONDS):
-            return _read_answers(path, name)
+            return _read_answers(path, name, columns)
     except Exception as error:  # noqa: BLE001 - whatever a file does, it is that file's error
         return [], [FileError(name, None, f"cannot be read: {failure_reason(error)}")]
     # here only when the limit cut the reading short
@@ -93,7 +95,7 @@ def read_answers(path: str | Path) -> tuple[list[StudentAnswers], list[FileError
                                       "(aliases that expand too far?)")]
 
 
-def _read_answers(path: Path, name: str) -> tuple[list[StudentAnswers], list[FileError]]:
+def _read_answers(path: Path, name: str, columns) -> tuple[list[StudentAnswers], list[FileError]]:
     try:
         raw = read_bytes(path, MAX_ANSWER_BYTES)
     except ExerciseError as error:
@@ -104,6 +106,9 @@ def _read_answers(path: Path, name: str) -> tuple[list[StudentAnswers], list[Fil
         line = raw[: error.start].count(b"\n") + 1
         return [], [FileError(name, line, f"byte 0x{raw[error.start]:02x} is not UTF-8 "
                                           "(save the file as UTF-8)")]
+    if path.suffix.lower() == ".csv" and columns is not None:
+        from robodyn.solvers.checking.column_map import read_mapped_csv
+        return read_mapped_csv(text, name, columns, MAX_CELL_CHARS, MAX_ANSWER_BYTES, failure_reason)
     if path.suffix.lower() == ".csv":
         return read_csv_answers(text, name, MAX_CELL_CHARS, MAX_ANSWER_BYTES, failure_reason)
     control = CONTROL.search(text)

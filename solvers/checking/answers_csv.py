@@ -19,7 +19,7 @@ import io
 
 from robodyn.solvers.checking.answer_records import CONTROL, AnswerItem, FileError, StudentAnswers, control_message
 
-__all__ = ["read_csv_answers", "CSV_COLUMNS"]
+__all__ = ["read_csv_answers", "add_row", "grouped_items", "CSV_COLUMNS"]
 
 CSV_COLUMNS = ("student_id", "student_name", "exercise", "item", "answer")
 
@@ -57,17 +57,17 @@ def read_csv_answers(text: str, name: str, cell_chars: int, file_bytes: int,
                 break
             continue
         try:
-            problem = _add_row(row, reader.line_num, columns, index, students, cell_chars)
+            problem = add_row(row, reader.line_num, columns, index, students, cell_chars)
         except Exception as error:  # noqa: BLE001 - one row's failure is that row's
             problem = f"cannot be read: {failure_reason(error)}"
         if problem:
             errors.append(FileError(name, reader.line_num, problem))
-    result = [StudentAnswers(student_id, record["name"], name, tuple(_items(record)))
+    result = [StudentAnswers(student_id, record["name"], name, tuple(grouped_items(record)))
               for student_id, record in students.items()]
     return result, errors
 
 
-def _items(record: dict) -> list[AnswerItem]:
+def grouped_items(record: dict) -> list[AnswerItem]:
     """A student's answers; an item given on several rows is invalid, naming them all."""
     items = []
     for item in record["items"]:
@@ -81,16 +81,17 @@ def _items(record: dict) -> list[AnswerItem]:
     return items
 
 
-def _add_row(row: list[str], line: int, columns: list[str], index: dict[str, int],
-             students: dict[str, dict], cell_chars: int) -> str | None:
-    """Add one CSV row to its student; returns the row's error, if any."""
+def add_row(row: list[str], line: int, columns: list[str], index: dict[str, int],
+            students: dict[str, dict], cell_chars: int, wrong_fields: str | None = None) -> str | None:
+    """Add one CSV row to its student; returns the row's error, if any. ``wrong_fields`` says
+    that the row it comes from has the wrong number of fields (a column map's row)."""
     if not any(cell.strip() for cell in row):
         return None
     for cell in row:
         control = CONTROL.search(cell)
         if control:
             return control_message(control) + "; the row is skipped"
-    wrong_count = len(row) != len(columns)
+    wrong_count = wrong_fields is not None or len(row) != len(columns)
     cell = {column: (row[position] if position < len(row) else None) for column, position in index.items()}
     for column in ("student_id", "student_name", "exercise", "item"):
         if cell[column] is not None and len(cell[column]) > cell_chars:
@@ -98,7 +99,7 @@ def _add_row(row: list[str], line: int, columns: list[str], index: dict[str, int
     student_id = (cell["student_id"] or "").strip()
     if not student_id:
         return "empty student_id; the row is skipped"
-    fields = f"expected {len(columns)} fields, found {len(row)}"
+    fields = wrong_fields or f"expected {len(columns)} fields, found {len(row)}"
     if wrong_count and (cell["exercise"] is None or cell["item"] is None):
         return fields + "; the row is skipped"
     record = students.setdefault(student_id, {"name": (cell["student_name"] or "").strip(),

@@ -62,11 +62,11 @@ def read_yaml_answers(text: str, name: str, limit: int) -> tuple[list[StudentAns
     items += _skipped_items(text, skipped, name, errors)
     items = _without_duplicates(items, duplicates, name, errors)
     items.sort(key=lambda item: item.line or 0)
-    return [StudentAnswers(student[0], student[1], name, tuple(items))], errors
+    return [StudentAnswers(student[0], student[1], name, tuple(items), email=student[2])], errors
 
 
-def _student(data, lines, name: str) -> tuple[tuple[str, str] | None, list[FileError]]:
-    """(id, name) of the student, or None with the reason; unknown keys are errors only."""
+def _student(data, lines, name: str) -> tuple[tuple[str, str, str] | None, list[FileError]]:
+    """(id, name, email) of the student, or None with the reason; unknown keys are errors only."""
     if not is_answer_data(data):
         return None, [FileError(name, 1, "an answer file is a mapping with 'student' and 'answers' "
                                          "(hint: start with 'student: {id: ..., name: ...}')")]
@@ -79,8 +79,8 @@ def _student(data, lines, name: str) -> tuple[tuple[str, str] | None, list[FileE
                                 "(and 'name'), so nothing in this file can be graded "
                                 "(hint: student: {id: A0123, name: Ana})")]
     errors += [FileError(name, lines.get(("student", key)), f"student.{key}: unknown key, ignored "
-                                                            "(a student has id and name)")
-               for key in student if key not in ("id", "name")]
+                                                            "(a student has id, name and email)")
+               for key in student if key not in ("id", "name", "email")]
     identity = str(student["id"])
     control = CONTROL.search(identity)
     if control or isinstance(student["id"], (list, dict)):
@@ -94,7 +94,20 @@ def _student(data, lines, name: str) -> tuple[tuple[str, str] | None, list[FileE
         errors.append(FileError(name, lines.get(("student", "name")),
                                 f"student.name: {control_message(control)}; the name is left out"))
         full_name = ""
-    return (identity, full_name), errors
+    return (identity, full_name, _email(student, lines, name, errors)), errors
+
+
+def _email(student: dict, lines, name: str, errors: list[FileError]) -> str:
+    """The optional ``student.email`` (for the LMS gradebooks); one that is not a plain text
+    is reported and left out."""
+    email = student.get("email")
+    if email is None:
+        return ""
+    if not isinstance(email, str) or CONTROL.search(email) or not email.strip():
+        errors.append(FileError(name, lines.get(("student", "email")),
+                                "student.email: expected a text such as ana@example.org; the email is left out"))
+        return ""
+    return email.strip()
 
 
 def _items(data, lines, name: str, text: str) -> tuple[list[AnswerItem], list[FileError]]:

@@ -164,10 +164,11 @@ def _first_file_wins(outcomes: Iterable[Outcome]) -> tuple[list[StudentResult], 
 
 def check_batch(paths: Iterable[str | Path], keys: Mapping[str, AnswerKey], *, jobs: int | None = None,
                 settings: Settings = Settings(),
-                progress: Callable[[int, int], None] | None = None) -> CheckReport:
+                progress: Callable[[int, int], None] | None = None, columns=None) -> CheckReport:
     """Grade answer files (or folders of them) against ``keys``, ``jobs`` processes at once.
 
     Results keep the order of the files; ``progress(done, total)`` is called as tasks finish.
+    Class CSVs are read through ``columns`` (a column map) when one is given.
     """
     files = answer_files(paths)
     tasks: list[Task] = []
@@ -175,7 +176,7 @@ def check_batch(paths: Iterable[str | Path], keys: Mapping[str, AnswerKey], *, j
     for file in files:
         if file.suffix.lower() == ".csv":
             with stage(f"grading {file}"):
-                students, file_errors = read_answers(file)
+                students, file_errors = read_answers(file, columns)
             tasks += students
             errors += file_errors
         else:

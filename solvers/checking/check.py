@@ -122,7 +122,7 @@ def check_student(student: StudentAnswers, keys: Mapping[str, AnswerKey],
                     else f"exercise {answer.exercise} has no result {answer.item!r}")
             errors.append(FileError(student.source, answer.line, what))
     items = _carried_forward(graded, keys, settings, deadline)
-    return StudentResult(student.id, student.name, student.source, tuple(items)), errors
+    return StudentResult(student.id, student.name, student.source, tuple(items), student.email), errors
 
 
 def _carried_forward(graded: list[tuple[ItemResult, Any]], keys: Mapping[str, AnswerKey],

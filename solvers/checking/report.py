@@ -1,8 +1,10 @@
-"""A check report -> its data outputs: the gradebook CSV and the feedback files' names.
+"""A check report -> its data outputs: the gradebook and the feedback files' names.
 
 In: a :class:`~robodyn.solvers.checking.results.CheckReport`. Out: ``write_gradebook``
-(CSV ``student_id, student_name, exercise, item, verdict, score, max_score``: verdicts and
-numbers, no sentences) and ``feedback_file_names`` (one bounded, safe name per student).
+(``csv``, the default: ``student_id, student_name, exercise, item, verdict, score,
+max_score``, verdicts and numbers, no sentences; ``json``: the same rows as a list of
+objects; ``moodle`` and ``canvas``: those platforms' grade import CSVs, one row per student,
+:mod:`.gradebook_lms`) and ``feedback_file_names`` (one bounded, safe name per student).
 What is worded for people — the JSON's feedback sentences and the feedback documents —
 is :mod:`robodyn.templates.check_report`'s.
 
@@ -17,6 +19,7 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -24,10 +27,11 @@ from robodyn.solvers.checking.outputs import check_outputs, file_stem
 from robodyn.solvers.checking.results import CheckReport
 from robodyn.solvers.output_files import write_atomic
 
-__all__ = ["write_gradebook", "feedback_file_names", "neutralised", "score_number",
-           "GRADEBOOK_COLUMNS"]
+__all__ = ["write_gradebook", "gradebook_rows", "feedback_file_names", "neutralised", "score_number",
+           "GRADEBOOK_COLUMNS", "GRADEBOOK_FORMATS"]
 
 GRADEBOOK_COLUMNS = ("student_id", "student_name", "exercise", "item", "verdict", "score", "max_score")
+GRADEBOOK_FORMATS = ("csv", "json", "moodle", "canvas")
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
 
 
@@ -48,20 +52,39 @@ def neutralised(cell: Any) -> Any:
     return cell
 
 
-def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[Path] = ()) -> None:
-    """One row per graded item, UTF-8 CSV with a header, written atomically (never over
-    one of ``protect``, the input files, nor over a device, FIFO or folder). A student
-    none of whose answers could be used still has a row (no exercise, no item, ``invalid``,
-    0 of 0): the gradebook lists everyone with a readable id."""
-    check_outputs(Path(path), None, protect)
-    buffer = io.StringIO(newline="")
-    writer = csv.writer(buffer)
-    writer.writerow(GRADEBOOK_COLUMNS)
+def gradebook_rows(report: CheckReport) -> list[list[Any]]:
+    """The item gradebook's rows, without the header: one per graded item. A student none
+    of whose answers could be used still has a row (no exercise, no item, ``invalid``, 0 of
+    0): the gradebook lists everyone with a readable id."""
+    rows = []
     for student in report.students:
-        rows = [(item.exercise, item.item, item.verdict, score_number(item.score),
-                 score_number(item.max_score)) for item in student.items] or [("", "", "invalid", 0, 0)]
-        for row in rows:
-            writer.writerow([neutralised(cell) for cell in (student.id, student.name, *row)])
+        items = [(item.exercise, item.item, item.verdict, score_number(item.score),
+                  score_number(item.max_score)) for item in student.items] or [("", "", "invalid", 0, 0)]
+        rows += [[student.id, student.name, *item] for item in items]
+    return rows
+
+
+def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[Path] = (),
+                    format: str = "csv") -> None:
+    """The gradebook in ``format`` (one of :data:`GRADEBOOK_FORMATS`), UTF-8, written
+    atomically (never over one of ``protect``, the input files, nor over a device, FIFO or
+    folder). ``csv``: one row per graded item with a header; ``json``: those rows as
+    objects keyed by :data:`GRADEBOOK_COLUMNS`; ``moodle``, ``canvas``: one row per student
+    (:func:`~robodyn.solvers.checking.gradebook_lms.lms_rows`)."""
+    check_outputs(Path(path), None, protect)
+    if format == "json":
+        data = [dict(zip(GRADEBOOK_COLUMNS, row)) for row in gradebook_rows(report)]
+        write_atomic(path, json.dumps(data, ensure_ascii=False, indent=2) + "\n", protect=protect)
+        return
+    if format == "csv":
+        rows = [list(GRADEBOOK_COLUMNS)] + [[neutralised(cell) for cell in row] for row in gradebook_rows(report)]
+    elif format in ("moodle", "canvas"):
+        from robodyn.solvers.checking.gradebook_lms import lms_rows
+        rows = lms_rows(report, format)
+    else:
+        raise ValueError(f"unknown gradebook format {format!r}")
+    buffer = io.StringIO(newline="")
+    csv.writer(buffer).writerows(rows)
     write_atomic(path, buffer.getvalue(), protect=protect)
 
 

@@ -70,6 +70,7 @@ class StudentResult:
     name: str
     source: str
     items: tuple[ItemResult, ...]
+    email: str = ""          # from the answer file, when it gives one
 
     @property
     def score(self) -> float:
