@@ -116,11 +116,12 @@ def read_column_map(path: str | Path) -> ColumnMap:
         if mapped.column in used:
             raise r.error(("items", mapped.column), f"the column {mapped.column!r} is used twice in the map")
         used.append(mapped.column)
-    pairs = [(m.exercise, m.item) for m in items]
-    for mapped, pair in zip(items, pairs):
-        if pairs.count(pair) > 1:
-            raise r.error(("items", mapped.column), f"{pair[0]} {pair[1]} is held by two columns; "
-                                                    "map each item to one column")
+    holder: dict[tuple[str, str], str] = {}
+    for mapped in items:
+        first = holder.setdefault((mapped.exercise, mapped.item), mapped.column)
+        if first != mapped.column:
+            raise r.error(("items", mapped.column), f"{mapped.exercise} {mapped.item} is also held by "
+                                                    f"the column {first!r}; map each item to one column")
     return ColumnMap(name, student_id, names, email, tuple(items), dict(lines))
 
 
@@ -212,6 +213,8 @@ def _add_mapped_row(row: list[str], line: int, width: int, index: dict[str, int]
     if len(student_id) > cell_chars or len(full_name) > cell_chars:
         return [FileError(name, line, f"the student id or name is longer than {cell_chars} characters; "
                                       "the row is skipped")]
+    # a student who answered nothing is still listed (the gradebook has everyone)
+    students.setdefault(student_id, {"name": full_name, "items": [], "seen": {}})
     if column_map.email is not None and (cell(column_map.email) or "").strip():
         emails.setdefault(student_id, cell(column_map.email).strip())
     errors = []
