@@ -14,12 +14,20 @@ plain syntax, right in LaTeX, right with decimals, and wrong: a term missing, a 
 factor 2, l3 for L3), then times the batch with 1 and with N processes. Not a test:
 nothing is asserted.
 
-    .venv/bin/python bench/bench_check.py [--part all|commands|batch] [--runs 3] [--files 300] [--jobs 2]
+Third table (``--part class``): a class of ``--students`` (100) checked as whole processes
+with a warm cache, the way a teacher runs it: the students' YAML files with the item
+gradebook, the same with the Moodle gradebook, and the same answers as one LMS quiz export
+(one row per student, one column per item) read through ``--columns`` with the Canvas
+gradebook. The floor, in the same run: the same command for one student's file (starting
+Python, importing robodyn, reading the 3 keys from the cache, one file graded).
+
+    .venv/bin/python bench/bench_check.py [--part all|commands|batch|class] [--runs 3] [--files 300] [--jobs 2] [--students 100]
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
 import os
 import random
 import resource
@@ -174,6 +182,70 @@ def batch_rows(files: int, jobs: int) -> list[tuple[str, str, str]]:
     return rows
 
 
+def _lms_export(folder: Path, answer_folder: Path) -> tuple[Path, Path]:
+    """The YAML answers of ``answer_folder`` as one LMS quiz export and its column map."""
+    columns = [(exercise, item, f"Response {n}") for n, (exercise, item) in
+               enumerate(((e, i) for e, items in ITEMS.items() for i in items), 1)]
+    export = folder / "quiz.csv"
+    with open(export, "w", encoding="utf-8", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["Surname", "First name", "ID number", "Email address", *(c for _, _, c in columns)])
+        for path in sorted(answer_folder.glob("*.yaml")):
+            data = yaml.safe_load(path.read_text(encoding="utf-8"))
+            answers = data["answers"]
+            writer.writerow(["Student", data["student"]["name"], data["student"]["id"],
+                             f"{data['student']['id']}@example.org",
+                             *(answers[exercise][item] for exercise, item, _ in columns)])
+    column_map = folder / "map.yaml"
+    column_map.write_text(yaml.safe_dump({
+        "student_id": "ID number", "name": ["First name", "Surname"], "email": "Email address",
+        "items": {column: {"exercise": exercise, "item": item} for exercise, item, column in columns}}),
+        encoding="utf-8")
+    return export, column_map
+
+
+def class_rows(students: int, runs: int, jobs: int) -> list[tuple[str, str, str]]:
+    """A class checked as whole processes (warm cache), next to the one-student floor."""
+    keys = load_keys([EXERCISES / f"{name}.yaml" for name in ITEMS], cache=False)
+    key_args = [arg for name in ITEMS for arg in ("--key", str(EXERCISES / f"{name}.yaml"))]
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        answers = folder / "answers"
+        answers.mkdir()
+        styles = generate(answers, keys, students)
+        export, column_map = _lms_export(folder, answers)
+        one = folder / "one"
+        one.mkdir()
+        first = sorted(answers.glob("*.yaml"))[0]
+        (one / first.name).write_bytes(first.read_bytes())
+        cache = folder / "cache"
+        gradebook = str(folder / "grades.csv")
+        jobs_args = ["--jobs", str(jobs)]
+        commands = {
+            "floor: 1 student's file, item gradebook": ["check", str(one), *key_args, "--gradebook", gradebook, *jobs_args],
+            f"{students} YAML files, item gradebook (csv)": ["check", str(answers), *key_args, "--gradebook", gradebook, *jobs_args],
+            f"{students} YAML files, --gradebook-format moodle": ["check", str(answers), *key_args, "--gradebook", gradebook,
+                                                                "--gradebook-format", "moodle", *jobs_args],
+            f"1 LMS export of {students} rows, --columns, canvas": ["check", str(export), "--columns", str(column_map),
+                                                                   *key_args, "--gradebook", gradebook,
+                                                                   "--gradebook-format", "canvas", *jobs_args],
+        }
+        timed_command(next(iter(commands.values())), cache)    # fills the cache: every run below is warm
+        times: dict[str, list[tuple[float, float]]] = {name: [] for name in commands}
+        for _ in range(runs):
+            for name, args in commands.items():
+                times[name].append(timed_command(args, cache))
+    items = sum(styles.values()) // students
+    rows = []
+    for name, measured in times.items():
+        wall = statistics.median(w for _, w in measured)
+        cpu = statistics.median(c for c, _ in measured)
+        target = "" if name.startswith("floor") else "; target < 15 s"
+        rows.append((f"check {name}", f"{wall:.2f} s", f"CPU {cpu:.2f} s; {items} items a student; "
+                                                       f"--jobs {jobs}; median of {runs}{target}"))
+    return rows
+
+
 def print_table(rows: list[tuple[str, str, str]]) -> None:
     width = max(len(r[0]) for r in rows)
     print(f"{'task'.ljust(width)}  {'wall':>9}  notes")
@@ -183,10 +255,11 @@ def print_table(rows: list[tuple[str, str, str]]) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--part", choices=("all", "commands", "batch"), default="all")
+    parser.add_argument("--part", choices=("all", "commands", "batch", "class"), default="all")
     parser.add_argument("--runs", type=int, default=3, help="runs of each command (the median is shown)")
     parser.add_argument("--files", type=int, default=300)
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--students", type=int, default=100, help="the class of --part class")
     args = parser.parse_args()
 
     if args.part in ("all", "commands"):
@@ -195,6 +268,10 @@ def main() -> None:
         print()
     if args.part in ("all", "batch"):
         print_table(batch_rows(args.files, args.jobs))
+    if args.part == "all":
+        print()
+    if args.part in ("all", "class"):
+        print_table(class_rows(args.students, args.runs, args.jobs))
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """A class CSV of answers -> one :class:`StudentAnswers` per student, and the file's errors.
 
-Columns ``student_id, student_name, exercise, item, answer`` (any order, header first);
+Columns ``student_id, student_name, exercise, item, answer`` (any order, header first), and
+optionally ``email`` (the student's first non-empty one is kept);
 rows of one student are grouped in file order (docs/answers.md#csv-one-file-per-class). A
 structural problem (no header, a missing column, quoting the csv module cannot split)
 costs the file or the rows it cannot split; a bad row costs that answer only:
@@ -43,6 +44,7 @@ def read_csv_answers(text: str, name: str, cell_chars: int, file_bytes: int,
                                        f"{', '.join(missing)} (the header needs "
                                        f"{', '.join(CSV_COLUMNS)})")]
     index = {column: columns.index(column) for column in CSV_COLUMNS}
+    email_at = columns.index("email") if "email" in columns else None
     students: dict[str, dict] = {}
     errors: list[FileError] = []
     while True:
@@ -62,9 +64,23 @@ def read_csv_answers(text: str, name: str, cell_chars: int, file_bytes: int,
             problem = f"cannot be read: {failure_reason(error)}"
         if problem:
             errors.append(FileError(name, reader.line_num, problem))
-    result = [StudentAnswers(student_id, record["name"], name, tuple(grouped_items(record)))
+        _keep_email(row, email_at, index, students, cell_chars)
+    result = [StudentAnswers(student_id, record["name"], name, tuple(grouped_items(record)),
+                             email=record.get("email", ""))
               for student_id, record in students.items()]
     return result, errors
+
+
+def _keep_email(row: list[str], at: int | None, index: dict[str, int], students: dict[str, dict],
+                cell_chars: int) -> None:
+    """The row's ``email`` cell, for its student, when the file has that column and the
+    student has none yet (a control character or an overlong cell skipped the row already)."""
+    if at is None or at >= len(row) or index["student_id"] >= len(row):
+        return
+    record = students.get(row[index["student_id"]].strip())
+    email = row[at].strip()
+    if record is not None and email and len(email) <= cell_chars and not CONTROL.search(email):
+        record.setdefault("email", email)
 
 
 def grouped_items(record: dict) -> list[AnswerItem]:

@@ -90,3 +90,24 @@ def test_an_lms_gradebook_is_never_written_over_an_input(tmp_path, report):
     with pytest.raises(OutputError):
         write_gradebook(answers, report, protect=(answers,), format="moodle")
     assert answers.read_text(encoding="utf-8") == "keep me"
+
+
+def test_the_email_comes_from_the_answer_file_yaml_or_class_csv(tmp_path):
+    from robodyn.solvers.checking.answers import read_answers
+    ana = tmp_path / "ana.yaml"
+    ana.write_text('student: {id: A0123, name: "Ana López", email: " ana@example.org "}\n'
+                   'answers: {u05-e09: {mass: "m"}}\n', encoding="utf-8")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("student:\n  id: A0124\n  email: [a, b]\nanswers: {u05-e09: {mass: m}}\n", encoding="utf-8")
+    klass = tmp_path / "class.csv"
+    klass.write_text("student_id,student_name,exercise,item,answer,email\n"
+                     "S01,Lucía,u05-e09,mass,m,\n"
+                     "S01,Lucía,u05-e09,center_of_mass,\"[0, 0, h/4]\",lucia@example.org\n"
+                     "S02,Pablo,u05-e09,mass,m,\n", encoding="utf-8")
+    (student,), errors = read_answers(ana)
+    assert student.email == "ana@example.org" and errors == []
+    (student,), errors = read_answers(bad)
+    assert student.email == "" and len(student.items) == 1
+    assert [(e.line, e.message.split(":")[0]) for e in errors] == [(3, "student.email")]
+    students, errors = read_answers(klass)
+    assert [(s.id, s.email) for s in students] == [("S01", "lucia@example.org"), ("S02", "")] and errors == []
