@@ -10,8 +10,8 @@
                                                          └──diagnosis───────┘
 
 - :mod:`.answers`: answer files -> :class:`StudentAnswers` (and :class:`FileError`), through
-  :mod:`.answers_yaml` (with :mod:`.yaml_salvage` for broken lines) and :mod:`.answers_csv`;
-  the records are in :mod:`.answer_records`;
+  :mod:`.answers_yaml` (with :mod:`.yaml_salvage` for broken lines) and :mod:`.answers_csv`
+  (an LMS export through :mod:`.column_map`); the records are in :mod:`.answer_records`;
 - :mod:`.keys`: solved exercises -> :class:`AnswerKey`; :mod:`.targets`: item paths -> key values;
 - :mod:`.sampler`: evaluation at random points of the domain;
 - :mod:`.check`: one item, one student; :mod:`.judge`: symbolic answers; :mod:`.numeric`:
@@ -21,7 +21,8 @@
   and where their work departs; :mod:`.departure`: result paths -> the worked step;
 - :mod:`.batch`: many files over a process pool that survives a dying worker;
 - :mod:`.results`: :class:`ItemResult`, :class:`StudentResult`, :class:`CheckReport`, :class:`Settings`;
-- :mod:`.report`: JSON data, gradebook, feedback folder; :mod:`.outputs`: where outputs may go;
+- :mod:`.report`: JSON data, gradebook (Moodle's and Canvas's in :mod:`.gradebook_lms`),
+  feedback folder; :mod:`.outputs`: where outputs may go;
   :mod:`.class_summary`: the class report's counts.
 
 The sentences live in :mod:`robodyn.templates.feedback_text` and :mod:`robodyn.templates.feedback`.
