@@ -2,6 +2,8 @@ r"""LaTeX math -> MathML for the HTML format (latex2mathml, pure Python, no netw
 
 latex2mathml does not know ``aligned``, so a chain's rows are laid out here as an
 ``<mtable>``: each row is split at its top-level ``&`` and every cell converted on its own.
+Its MathML is then rewritten for what browsers draw (:mod:`.mathml_core`: the base of a
+transposed matrix, bold Greek, fences, table rules).
 """
 
 from __future__ import annotations
@@ -11,6 +13,8 @@ import re
 import xml.etree.ElementTree as ET
 
 from latex2mathml.converter import convert_to_element
+
+from robodyn.templates.mathml_core import to_core
 
 __all__ = ["inline_mathml", "rows_mathml"]
 
@@ -45,7 +49,7 @@ def _element(latex: str) -> ET.Element:
     """latex2mathml's ``<math>``; math it cannot read (``\\frac`` alone, a lone ``^``, from
     an exercise file) is shown as its text rather than stopping the document."""
     try:
-        return _decoded(convert_to_element(latex))
+        return to_core(_decoded(convert_to_element(latex)))
     except Exception:   # latex2mathml raises many kinds of errors, all on unreadable math
         math = ET.Element("math", {"xmlns": _NS, "display": "inline"})
         ET.SubElement(math, "mtext").text = latex
