@@ -11,8 +11,11 @@ Firefox) do not draw as the PDF does; :func:`to_core` rewrites a ``<math>`` tree
 - ``\\left( \\right)`` around one line of math (``(z - h)``) is drawn at the text's size:
   Chromium pads a stretchy parenthesis even when it does not stretch (``( z − h )``); around
   a fraction, a matrix or limits it stays stretchy;
+- a sign that opens a group (after ``(``, ``=`` or another operator: ``(−x + y)``,
+  ``= −g``) is a prefix, as TeX reads it, not a binary operator with space on both sides;
 - ``columnlines`` / ``rowlines`` of an ``array`` (``c|c``, ``\\hline``) become classes on
-  the cells, drawn by the page's CSS (``mtd.rule-right``, ``mtr.rule-below``).
+  the table and its cells, drawn by the page's CSS (``mtable.ruled``, ``mtd.rule-right``,
+  ``mtr.rule-below``).
 """
 
 from __future__ import annotations
@@ -91,6 +94,7 @@ def _table_rules(table: ET.Element) -> None:
     columns, rows = table.attrib.pop("columnlines", None), table.attrib.pop("rowlines", None)
     if columns is None and rows is None:
         return
+    table.set("class", "ruled")
     table_rows = [row for row in table if _local(row.tag) == "mtr"]
     below = _lines(rows, max(len(table_rows) - 1, 0))
     for index, row in enumerate(table_rows):
@@ -123,6 +127,20 @@ def _fences(row: ET.Element) -> None:
         fence.set("stretchy", "true" if tall else "false")
 
 
+_SIGNS = frozenset("+-\u2212\u00b1\u2213")
+_CLOSING = frozenset(")]}|\u2016\u27e9")
+
+
+def _unary_signs(element: ET.Element) -> None:
+    previous = None
+    for child in element:
+        if (_local(child.tag) == "mo" and (child.text or "") in _SIGNS and previous is not None
+                and _local(previous.tag) == "mo" and previous.get("form") != "postfix"
+                and (previous.text or "") not in _CLOSING):
+            child.set("form", "prefix")
+        previous = child
+
+
 def to_core(math: ET.Element) -> ET.Element:
     """Rewrite latex2mathml's ``<math>`` tree for MathML Core (in place); returns it."""
     # Children before parents, so an inner script is whole before its parent is wrapped.
@@ -134,6 +152,7 @@ def to_core(math: ET.Element) -> ET.Element:
             _table_rules(element)
         elif tag == "mrow":
             _fences(element)
+        _unary_signs(element)
         variant = element.get("mathvariant")
         if variant in _LATIN and tag in ("mi", "mn"):
             element.text = styled(element.text or "", variant)
