@@ -20,6 +20,7 @@ import sympy as sp
 
 from robodyn.solvers.unevaluated import CrossProduct
 from robodyn.templates.notation import LatexPrinter, split_matmul
+from robodyn.templates.notation_rules import positive_first
 
 __all__ = ["TEXT_WIDTH", "latex_width", "Broken", "EntryNamer", "break_form"]
 
@@ -225,8 +226,8 @@ class _Breaker:
     def sum_lines(self, node, width: float) -> list[str]:
         if isinstance(node, sp.MatAdd):  # a display sum: keep the order it was written in
             terms = list(node.args)
-        else:
-            terms = self.printer._as_ordered_terms(node)
+        else:   # the printer's order: positive terms first, as a teacher writes them
+            terms = positive_first(self.printer, node) or self.printer._as_ordered_terms(node)
         pieces: list[str] = []
         for index, term in enumerate(terms):
             sign = ""

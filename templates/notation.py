@@ -29,7 +29,9 @@ from sympy.printing.pretty.stringpict import prettyForm
 from robodyn.solvers.exercise.abbreviations import joint_indices
 from robodyn.solvers.expressions.greek import GREEK
 from robodyn.solvers.unevaluated import CrossProduct
-from robodyn.templates.notation_rules import factor_rank, positive_first, symbol_latex, symbol_parts, trig_subscript
+from robodyn.templates.notation_rules import (
+    factor_rank, positive_first, sign_absorbed, symbol_latex, symbol_parts, trig_subscript,
+)
 from robodyn.templates.units_text import UNIT_SPACE, UnitText, unit_latex, unit_unicode
 
 __all__ = [
@@ -52,6 +54,7 @@ class LatexPrinter(_SympyLatexPrinter):
         settings.setdefault("mat_delim", "")
         super().__init__(settings)
         self._joints = dict(self._settings["joint_indices"])
+        self._sum_terms: list[tuple] = []     # the terms of the sums being printed
 
     # -- symbols and functions ---------------------------------------------------------
     def _print_Symbol(self, expr, style="plain"):
@@ -109,9 +112,21 @@ class LatexPrinter(_SympyLatexPrinter):
 
     def _print_Add(self, expr, order=None):
         terms = positive_first(self, expr)
-        if terms is None:
+        if terms is not None:
+            expr, order = sp.Add(*terms, evaluate=False), "none"
+        self._sum_terms.append(expr.args)
+        try:
             return super()._print_Add(expr, order)
-        return super()._print_Add(sp.Add(*terms, evaluate=False), order="none")
+        finally:
+            self._sum_terms.pop()
+
+    def parenthesize(self, item, level, is_neg=False, strict=False):
+        # an integrand or a base that takes its minus into a sum needs no parentheses:
+        # \int \pi \rho (b - a) dz, not \int (- \pi \rho (a - b)) dz
+        absorbed = sign_absorbed(item) if isinstance(item, sp.Mul) and item.is_commutative else None
+        if absorbed is not None:
+            return super().parenthesize(absorbed, level, is_neg=False, strict=strict)
+        return super().parenthesize(item, level, is_neg=is_neg, strict=strict)
 
     def _print_Mul(self, expr):
         units = [a for a in expr.args if isinstance(a, UnitText)]
@@ -120,6 +135,11 @@ class LatexPrinter(_SympyLatexPrinter):
             return self._print(rest) + UNIT_SPACE + unit_latex(units[0].text)
         if not expr.is_commutative or any(isinstance(a, AppliedUndef) for a in expr.args):
             return super()._print_Mul(expr)
+        # a term of a sum keeps its minus ("x - 2 (a - b)"); anywhere else it goes into a sum
+        in_sum = bool(self._sum_terms) and any(expr is term for term in self._sum_terms[-1])
+        absorbed = None if in_sum else sign_absorbed(expr)
+        if absorbed is not None:
+            return self._print_Mul(absorbed)
         coeff, rest = expr.as_coeff_Mul()
         if coeff.is_negative:
             return "- " + self._print(-expr)
@@ -205,6 +225,7 @@ class UnicodePrinter(_SympyPrettyPrinter):
     def __init__(self, settings=None):
         super().__init__(settings)
         self._joints = dict(self._settings["joint_indices"])
+        self._sum_order = self._settings["order"]
 
     def _print_Symbol(self, e, bold_name=False):
         base, sub, dots = symbol_parts(e.name)
@@ -229,10 +250,15 @@ class UnicodePrinter(_SympyPrettyPrinter):
         return prettyForm(unit_unicode(e.text))
 
     def _print_Add(self, expr, order=None):
-        terms = positive_first(self, expr)
-        if terms is None:
-            return super()._print_Add(expr, order)
-        return super()._print_Add(sp.Add(*terms, evaluate=False), order="none")
+        # a sum inside a product orders its terms as LaTeX does, not in the product's "none"
+        saved, self._settings["order"] = self._settings["order"], self._sum_order
+        try:
+            terms = positive_first(self, expr)
+            if terms is None:
+                return super()._print_Add(expr, order)
+            return super()._print_Add(sp.Add(*terms, evaluate=False), order="none")
+        finally:
+            self._settings["order"] = saved
 
     def _print_Mul(self, product):
         units = [a for a in product.args if isinstance(a, UnitText)]
@@ -241,6 +267,10 @@ class UnicodePrinter(_SympyPrettyPrinter):
             return prettyForm(*rest.right(" " + unit_unicode(units[0].text)))
         if not product.is_commutative:
             return super()._print_Mul(product)
+        # sympy's sums print their terms without the minus, so this is never a term's
+        absorbed = sign_absorbed(product)
+        if absorbed is not None:
+            return self._print_Mul(absorbed)
         factors = sorted(sp.Mul.make_args(product), key=lambda f: factor_rank(f, self._joints))
         # order "none" makes sympy keep the textbook order given here.
         saved, self._settings["order"] = self._settings["order"], "none"

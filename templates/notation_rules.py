@@ -5,7 +5,9 @@
 - :func:`trig_subscript`: ``cos(theta2 + theta3)`` -> the ``23`` of c₂₃ when both are joints;
 - :func:`factor_rank`: the textbook order of the factors of a product (m₃ L₃ s₂ θ̈₂);
 - :func:`positive_first`: a sum that would open with a minus, positive terms first
-  (b² − a², z − h).
+  (b² − a², z − h);
+- :func:`sign_absorbed`: a product that would open with a minus takes it into one of its
+  sums (−πρ(a − b)(a + b) -> πρ(b − a)(a + b)).
 
 >>> symbol_parts("theta2_ddot"), symbol_latex("Ixx1")
 (('theta', '2', 2), 'I_{xx1}')
@@ -19,7 +21,8 @@ import sympy as sp
 
 from robodyn.solvers.expressions.greek import GREEK, PARSER_NAMES
 
-__all__ = ["symbol_parts", "symbol_latex", "trig_subscript", "factor_rank", "positive_first"]
+__all__ = ["symbol_parts", "symbol_latex", "trig_subscript", "factor_rank", "positive_first",
+           "sign_absorbed"]
 
 # Longest first, so that "theta" wins over "eta".
 _GREEK_BY_LENGTH = sorted(GREEK, key=len, reverse=True)
@@ -80,9 +83,15 @@ def trig_subscript(argument: sp.Expr, joints: Mapping[sp.Symbol, str]) -> str | 
     return "".join(sorted((joints[term] for term in terms), key=int))
 
 
+def _has_rate(expr: sp.Expr) -> bool:
+    return any(symbol_parts(symbol.name)[2] for symbol in expr.free_symbols
+               if isinstance(symbol, sp.Symbol))
+
+
 def factor_rank(factor: sp.Expr, joints: Mapping[sp.Symbol, str]) -> tuple:
-    """Where a factor goes in a textbook product: numbers, masses, other constants, sums,
-    joint rates (q̇ then q̈), then sines and cosines, each group by joint index."""
+    """Where a factor goes in a textbook product (Craig's m₂ l₁ l₂ s₂ θ̇₂²,
+    m₂ l₁ l₂ c₂ (2θ̈₁ + θ̈₂)): numbers, masses, other constants, sums of constants, sines and
+    cosines, joint rates (q̇ then q̈), then sums of rates; each group by joint index."""
     base = factor.base if factor.is_Pow else factor
     if base.is_Number:
         return (0, "")
@@ -90,17 +99,17 @@ def factor_rank(factor: sp.Expr, joints: Mapping[sp.Symbol, str]) -> tuple:
         return (0, str(base))
     if isinstance(base, (sp.sin, sp.cos)):
         sub = trig_subscript(base.args[0], joints)
-        return (6, sub or "", 0 if isinstance(base, sp.sin) else 1, sp.default_sort_key(base))
+        return (4, sub or "", 0 if isinstance(base, sp.sin) else 1, sp.default_sort_key(base))
     if base.is_Symbol:
         stem, sub, dots = symbol_parts(base.name)
         if dots:
-            return (4 + dots // 2, sub, dots)
+            return (4 + dots, sub, dots)
         if stem == "m":
             return (1, sub)
         return (2, sp.default_sort_key(base))
     if base.is_Add:
-        return (3, sp.default_sort_key(base))
-    return (7, sp.default_sort_key(base))
+        return (7 if _has_rate(base) else 3, sp.default_sort_key(base))
+    return (8, sp.default_sort_key(base))
 
 
 def _negative(term) -> bool:
@@ -115,3 +124,32 @@ def positive_first(printer, expr) -> list | None:
     if not terms or not _negative(terms[0]) or all(_negative(t) for t in terms):
         return None
     return [t for t in terms if not _negative(t)] + [t for t in terms if _negative(t)]
+
+
+def _mixed(terms) -> bool:
+    signs = {_negative(term) for term in terms}
+    return signs == {True, False}
+
+
+def sign_absorbed(product: sp.Expr) -> sp.Expr | None:
+    """A product that opens with a minus and has a factor sum of mixed signs, with the
+    minus taken into that sum (raised to an odd power, such as a denominator):
+    −πρ(a − b)(a + b) -> πρ(b − a)(a + b), −m/(a − b) -> m/(b − a). None when there is no
+    minus or no such sum. The value is the same; only the printed form changes.
+
+    >>> a, b, m = sp.symbols("a b m")
+    >>> sign_absorbed(-m * (a - b) * (a + b)).args
+    (m, -a + b, a + b)
+    """
+    coeff, rest = product.as_coeff_Mul()
+    if not coeff.is_negative:
+        return None
+    factors = list(sp.Mul.make_args(rest))
+    for index, factor in enumerate(factors):
+        base, exponent = factor.as_base_exp()
+        if base.is_Add and exponent.is_Integer and exponent % 2 == 1 and _mixed(base.args):
+            negated = sp.Add(*[-term for term in base.args])
+            factors[index] = negated if exponent == 1 else sp.Pow(negated, exponent, evaluate=False)
+            lead = [] if coeff == -1 else [-coeff]
+            return sp.Mul(*lead, *factors, evaluate=False)
+    return None

@@ -42,12 +42,17 @@ def test_cosines_and_sines_of_joint_sums_use_c_s_notation():
     assert latex(sp.cos(2 * theta2), joints=JOINTS) == r"\cos{\left(2 \theta_{2} \right)}"
 
 
-def test_products_read_masses_constants_rates_then_trig():
-    # Seed, exercise 10: m_3 (L_3 + l_3) \ddot{\theta}_2 c_3 and m_3 \ddot{d}_1 s_2 c_3
+def test_products_read_masses_constants_trig_then_rates():
+    # Issue 14 and Craig: m_3 L_3 s_2 \ddot{\theta}_2, m_2 l_1 l_2 c_2 (2 \ddot{\theta}_1 + \ddot{\theta}_2)
     assert latex(m3 * (L3 + l3) * theta2_ddot * sp.cos(theta3), joints=JOINTS) == \
-        r"m_{3} \left(L_{3} + l_{3}\right) \ddot{\theta}_{2} c_{3}"
+        r"m_{3} \left(L_{3} + l_{3}\right) c_{3} \ddot{\theta}_{2}"
     assert latex(-m3 * d1_ddot * sp.sin(theta2) * sp.cos(theta3), joints=JOINTS) == \
-        r"- m_{3} \ddot{d}_{1} s_{2} c_{3}"
+        r"- m_{3} s_{2} c_{3} \ddot{d}_{1}"
+    theta1_ddot = sp.Symbol("theta1_ddot")
+    rates = m3 * L3 * sp.cos(theta2) * (2 * theta1_ddot + theta2_ddot)
+    assert latex(rates, joints=JOINTS) == \
+        r"m_{3} L_{3} c_{2} \left(2 \ddot{\theta}_{1} + \ddot{\theta}_{2}\right)"
+    assert unicode(rates, joints=JOINTS) == "m₃⋅L₃⋅c₂⋅(2⋅θ̈₁ + θ̈₂)"
     assert latex(sp.Rational(3, 10) * sp.Symbol("m") * sp.Symbol("R") ** 2) == \
         r"\frac{3}{10} m R^{2}"
     assert latex(sp.Symbol("h") / 4) == r"\frac{h}{4}"
@@ -78,5 +83,5 @@ def test_numbers_have_six_significant_digits_like_the_seed():
 
 def test_unicode_uses_the_same_names():
     text = unicode(theta2_dot * sp.cos(theta2 + theta3) * sp.Symbol("m1"), joints=JOINTS)
-    assert text == "m₁⋅θ̇₂⋅c₂₃"
+    assert text == "m₁⋅c₂₃⋅θ̇₂"
     assert unicode(sp.Symbol("d1_ddot")) == "d̈₁"

@@ -50,7 +50,7 @@ def test_prism_result_reads_like_seed_solution_8():
 def test_robot_chain_uses_c_s_and_dots():
     tex = render_solution(prr_solution(), "tex", "es")
     assert r"c_{2} & - s_{2} & 0 & 0" in tex
-    assert r"\dot{\theta}_{2}^{2} c_{23}" in tex
+    assert r"c_{23} \dot{\theta}_{2}^{2}" in tex
     assert r"\cos{\left(" not in tex   # (\cos appears only where c_i is explained)
 
 
