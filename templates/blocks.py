@@ -23,8 +23,8 @@ from robodyn.templates.inline import sanitize_math
 from robodyn.templates.layout import TEXT_WIDTH, EntryNamer, break_form, latex_width
 from robodyn.templates.units_text import UNIT_SPACE, uniform_unit, unit_latex, with_units
 
-__all__ = ["Catalog", "catalog", "Block", "Chain", "exercise_joints", "solution_blocks",
-           "fill"]
+__all__ = ["Catalog", "catalog", "Block", "Chain", "exercise_joints", "entry_namer",
+           "solution_blocks", "fill"]
 
 TEMPLATES = messages.TEMPLATES
 
@@ -301,19 +301,32 @@ def _with_abbreviations(blocks: list[Block], exercise, joints, document) -> list
     return out
 
 
+def entry_namer(exercise) -> EntryNamer:
+    """The names of a too-wide matrix's entries in this exercise: none of its own symbols'
+    letters, nor (for a robot) a letter of the DH table."""
+    taken = {symbol_parts(symbol.name)[0] for symbol in getattr(exercise, "symbols", {}).values()
+             if isinstance(symbol, sp.Symbol)}
+    if exercise.kind == "robot":
+        taken |= {"alpha", "theta"}
+    return EntryNamer(taken=taken)
+
+
+# A note that repeats what a step already said ("so the skew-symmetry property holds."):
+# shown only when that step is not in the solution.
+_SAID_BY_STEP = {"note.skew_symmetric": "fact.skew.holds",
+                 "note.not_skew_symmetric": "fact.skew.fails"}
+
+
 def solution_blocks(solution, lang: str) -> list[Block]:
     """The blocks of a solution's steps and notes, in order."""
     exercise = solution.exercise
-    taken = {symbol_parts(symbol.name)[0] for symbol in getattr(exercise, "symbols", {}).values()
-             if isinstance(symbol, sp.Symbol)}
-    if exercise.kind == "robot":   # the DH table's letters name no matrix entries
-        taken |= {"alpha", "theta"}
-    builder = _Builder(catalog(lang), exercise_joints(exercise), EntryNamer(taken=taken))
+    builder = _Builder(catalog(lang), exercise_joints(exercise), entry_namer(exercise))
     for step in solution.steps:
         builder.add_step(step)
+    stated = {step.key for step in solution.steps}
     for note in solution.notes:
         sentence = builder.catalog.notes.get(note.key)
-        if sentence:
+        if sentence and _SAID_BY_STEP.get(note.key) not in stated:
             builder.blocks.append(Block("sentence", fill(sentence, dict(note.data),
                                                          joints=builder.joints)))
     return _with_abbreviations(builder.blocks, exercise, builder.joints, builder.catalog.document)

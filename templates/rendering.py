@@ -13,8 +13,7 @@ converter per format (inline text, equations) -> the Jinja templates ``templates
 from __future__ import annotations
 
 import tempfile
-import unicodedata
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -22,13 +21,17 @@ import jinja2
 from markupsafe import Markup
 
 from robodyn.solvers.errors import OutputError
-from robodyn.templates.notation import latex, unicode_block
+from robodyn.templates.notation import UnicodePrinter, latex
 from robodyn.solvers.output_files import bounded_name, write_atomic
 from robodyn.solvers.time_limit import stage
 from robodyn.templates import figures
-from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks
+from robodyn.templates.blocks import TEMPLATES, Block, catalog, entry_namer, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
 from robodyn.templates.inline import html_text, latex_to_unicode, md_text, one_line, plain_text, tex_text
+from robodyn.templates.layout import EntryNamer
+from robodyn.templates.text_wrap import (
+    CONTINUATION, FormBreaker, rendered, text_columns, visible_width, wrap_linear, wrap_prose,
+)
 from robodyn.templates.units_text import unit_unicode
 
 __all__ = ["FORMATS", "render_solution", "render_document", "write_atomic"]
@@ -59,8 +62,20 @@ def _template(fmt: str, name: str) -> jinja2.Template:
 
 
 # -- per-format conversion of inline text and equations ------------------------------------
-def _visible_width(text: str) -> int:
-    return sum(0 if unicodedata.combining(ch) else 1 for ch in text)
+@dataclass
+class _Terminal:
+    """What the text format needs to lay out one exercise: the joints (c_i notation), the
+    columns to fit, the namer of too-wide matrices' entries and the word "where"."""
+
+    joints: dict
+    columns: int
+    namer: EntryNamer
+    where: str
+    named: dict = field(default_factory=dict)    # matrices shown by name, and their names
+
+    @property
+    def printer(self) -> UnicodePrinter:
+        return UnicodePrinter({"joint_indices": dict(self.joints)})
 
 
 def _text_table(table, joints) -> str:
@@ -69,44 +84,82 @@ def _text_table(table, joints) -> str:
     cells = [[latex_to_unicode(c) for c in columns]]
     cells += [[c if isinstance(c, str) else latex_to_unicode(latex(c, joints=joints)) for c in row]
               for row in rows]
-    widths = [max(_visible_width(row[k]) for row in cells) for k in range(len(columns))]
+    widths = [max(visible_width(row[k]) for row in cells) for k in range(len(columns))]
 
     def line(row):
-        return "  ".join(cell + " " * (width - _visible_width(cell)) for cell, width in zip(row, widths))
+        return "  ".join(cell + " " * (width - visible_width(cell)) for cell, width in zip(row, widths))
     rule = "  ".join("─" * width for width in widths)
     return "\n".join([line(cells[0]), rule] + [line(row) for row in cells[1:]])
 
 
-def _text_chain(chain, joints) -> str:
-    """A chain for the terminal: ``lhs = rhs`` then ``= form`` lines under the ``=``."""
+def _placed(blocks, first_prefix: str, indent: str) -> list[str]:
+    """The lines of a broken form: its first piece's baseline after ``first_prefix``, the
+    other lines of that piece under it, later pieces further in (a continuation)."""
+    lines = []
+    for number, (block, baseline) in enumerate(blocks):
+        for index, line in enumerate(block):
+            if number == 0 and index == baseline:
+                lines.append(first_prefix + line)
+            elif number == 0:
+                lines.append(indent + "  " + line)
+            else:
+                lines.append(indent + "  " + " " * CONTINUATION + line)
+    return lines
+
+
+def _definitions(breaker: FormBreaker, terminal: _Terminal) -> list[str]:
+    """The named entries of the matrices too wide for the terminal, each broken to fit."""
+    if not breaker.definitions:
+        return []
+    lines = ["", terminal.where]
+    for name, value in breaker.definitions:
+        head = terminal.printer.doprint(name)
+        width = terminal.columns - visible_width(head) - 3 - CONTINUATION
+        entry = FormBreaker(terminal.printer, terminal.namer, width, terminal.named)
+        blocks = [rendered(piece) for piece in entry.lines(value)]
+        lines += _placed(blocks, f"{head} = ", " " * (visible_width(head) + 1))
+    return lines
+
+
+def _text_chain(chain, terminal: _Terminal) -> str:
+    """A chain for the terminal: ``lhs = rhs`` then ``= form`` lines under the ``=``, each
+    form broken at its top-level + and − to fit ``terminal.columns``."""
+    joints, columns = terminal.joints, terminal.columns
     if chain.table is not None:
         return _text_table(chain.table, joints)
     if chain.quantities is not None:
-        return ", ".join(latex_to_unicode(part) for part in chain.quantities)
+        return "\n".join(wrap_linear(", ".join(latex_to_unicode(part) for part in chain.quantities),
+                                     columns, "  "))
     if chain.assignments is not None:
-        return "\n".join(f"{latex_to_unicode(lhs)} = {latex_to_unicode(latex(expr, joints=joints))}"
-                         for lhs, expr in chain.assignments)
+        lines = []
+        for lhs, expr in chain.assignments:
+            head = f"{latex_to_unicode(lhs)} = "
+            lines += wrap_linear(head + latex_to_unicode(latex(expr, joints=joints)), columns,
+                                 " " * (visible_width(head) + CONTINUATION))
+        return "\n".join(lines)
     head = latex_to_unicode(chain.lhs) if chain.lhs else ""
-    lines = [f"{head} = {latex_to_unicode(chain.rhs)}"] if chain.rhs else []
-    indent = " " * (_visible_width(head) + 1)
+    indent = " " * (visible_width(head) + 1)
+    lines = wrap_linear(f"{head} = {latex_to_unicode(chain.rhs)}", columns,
+                        indent + "  " + " " * CONTINUATION) if chain.rhs else []
     beside_head = not chain.rhs and bool(head)    # the first form goes next to the lhs
     shown_before = lines[0] if lines else ""
     unit = unit_unicode(chain.unit or "")
+    breaker = FormBreaker(terminal.printer, terminal.namer,
+                          columns - len(indent) - 2 - CONTINUATION, terminal.named)
     for number, form in enumerate(chain.forms, start=1):
-        block, baseline = unicode_block(form, joints=joints)
-        if "\n".join(block) == shown_before:
+        blocks = [rendered(piece) for piece in breaker.lines(form)]
+        text = "\n".join("\n".join(block) for block, _ in blocks)
+        if text == shown_before:
             continue
-        shown_before = "\n".join(block)
-        if unit and number == len(chain.forms):   # the result's unit beside it
-            block = [line + (" " + unit if index == baseline else "")
-                     for index, line in enumerate(block)]
-        for index, line in enumerate(block):
-            if index == baseline:
-                lines.append((f"{head} = " if beside_head else indent + "= ") + line)
-            else:
-                lines.append(indent + "  " + line)
+        shown_before = text
+        if unit and number == len(chain.forms):   # the result's unit beside its last line
+            block, baseline = blocks[-1]
+            blocks[-1] = ([line + (" " + unit if index == baseline else "")
+                           for index, line in enumerate(block)], baseline)
+        lines += _placed(blocks, f"{head} = " if beside_head else indent + "= ", indent)
         beside_head = False
-    return "\n".join(line.rstrip() for line in lines if line.strip())
+    lines += _definitions(breaker, terminal)
+    return "\n".join(line.rstrip() for line in lines if line.strip() or not line)
 
 
 @dataclass(frozen=True)
@@ -119,7 +172,7 @@ class _Shown:
     math: Any = ""
 
 
-def _convert(block: Block, fmt: str, joints) -> _Shown | None:
+def _convert(block: Block, fmt: str, terminal: _Terminal | None = None) -> _Shown | None:
     rows = block.chain.rows if block.chain else ()
     if fmt == "html":
         if block.kind in ("equation", "definitions"):
@@ -129,10 +182,10 @@ def _convert(block: Block, fmt: str, joints) -> _Shown | None:
                                                    trusted=block.kind != "text")))
     if fmt == "text":
         if block.kind == "definitions":
-            return None      # the terminal shows whole matrices, no named entries
+            return None      # the terminal names the entries of what does not fit its width
         if block.kind == "equation":
-            return _Shown(block.kind, "", rows, _text_chain(block.chain, joints))
-        return _Shown(block.kind, plain_text(block.text))
+            return _Shown(block.kind, "", rows, _text_chain(block.chain, terminal))
+        return _Shown(block.kind, wrap_prose(plain_text(block.text), terminal.columns))
     escape = tex_text if fmt == "tex" else md_text
     text = escape(block.text, trusted=block.kind != "text")
     if block.kind == "text" and fmt == "md" and text.strip():
@@ -147,7 +200,7 @@ def _untrusted(text: str, fmt: str) -> Any:
         return md_text(text)
     if fmt == "html":
         return Markup(html_text(text, inline_mathml))
-    return plain_text(text)
+    return wrap_prose(plain_text(text), text_columns())
 
 
 def _statement(text: str, fmt: str) -> Any:
@@ -172,11 +225,14 @@ def _exercise_context(solution, fmt: str, lang: str, *, with_solutions: bool,
     title = one_line(exercise.title.get(lang).strip())
     if title:
         heading = f"{heading}. {title}"
-    joints = exercise_joints(exercise)
+    terminal = None
+    if fmt == "text":
+        terminal = _Terminal(exercise_joints(exercise), text_columns(), entry_namer(exercise),
+                             catalog(lang).document.get("where", ""))
     blocks = []
     if with_solutions:
         for block in solution_blocks(solution, lang):
-            shown = _convert(block, fmt, joints)
+            shown = _convert(block, fmt, terminal)
             if shown is not None:
                 blocks.append(shown)
     return {

@@ -81,7 +81,7 @@ def test_a_whole_grouped_term_missing_is_shown_factored(keys):
     result = diagnoses(keys, "u05-e10", "tau.1", "(m1+m2+m3)*d1_ddot - m3*(L3+l3)*theta2_ddot*sin(theta2)")
     (diagnosis,) = result.diagnoses
     assert diagnosis.kind == "missing_term"
-    assert describe(diagnosis, "es", joints=result.joints) == "falta el término -m₃ (L₃ + l₃) θ̇₂² c₂"
+    assert describe(diagnosis, "es", joints=result.joints) == "falta el término -m₃ (L₃ + l₃) c₂ θ̇₂²"
 
 
 def test_an_extra_term(keys):
