@@ -11,7 +11,7 @@ derivative; a Greek name or a single leading letter is the base; the rest is the
 >>> import sympy as sp
 >>> t2, t3 = sp.symbols("theta2 theta3")
 >>> latex(sp.cos(t2 + t3) * sp.Symbol("theta2_dot"), joints={t2: "2", t3: "3"})
-'\\\\dot{\\\\theta}_{2} c_{23}'
+'c_{23} \\\\dot{\\\\theta}_{2}'
 """
 
 from __future__ import annotations

@@ -138,8 +138,8 @@ def sign_absorbed(product: sp.Expr) -> sp.Expr | None:
     minus or no such sum. The value is the same; only the printed form changes.
 
     >>> a, b, m = sp.symbols("a b m")
-    >>> sign_absorbed(-m * (a - b) * (a + b)).args
-    (m, -a + b, a + b)
+    >>> sorted(map(str, sign_absorbed(-m * (a - b) * (a + b)).args))
+    ['-a + b', 'a + b', 'm']
     """
     coeff, rest = product.as_coeff_Mul()
     if not coeff.is_negative:

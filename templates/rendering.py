@@ -144,8 +144,9 @@ def _text_chain(chain, terminal: _Terminal) -> str:
     beside_head = not chain.rhs and bool(head)    # the first form goes next to the lhs
     shown_before = lines[0] if lines else ""
     unit = unit_unicode(chain.unit or "")
-    breaker = FormBreaker(terminal.printer, terminal.namer,
-                          columns - len(indent) - 2 - CONTINUATION, terminal.named)
+    # room for the unit after the result; never narrower than half the terminal (a long lhs)
+    room = columns - len(indent) - 2 - CONTINUATION - (visible_width(unit) + 1 if unit else 0)
+    breaker = FormBreaker(terminal.printer, terminal.namer, max(room, columns // 2), terminal.named)
     for number, form in enumerate(chain.forms, start=1):
         blocks = [rendered(piece) for piece in breaker.lines(form)]
         text = "\n".join("\n".join(block) for block, _ in blocks)
