@@ -23,6 +23,7 @@ import sympy as sp
 from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise import model as m
 from robodyn.solvers.exercise.field_reader import FieldReader
+from robodyn.solvers.exercise.figure_labels import figure_name, figure_references
 from robodyn.solvers.exercise.files import find_files
 from robodyn.solvers.exercise.grading_policy import GRADING_KEYS, read_grading
 from robodyn.solvers.exercise.load_body import body_problem
@@ -32,7 +33,7 @@ from robodyn.solvers.time_limit import stage
 
 __all__ = ["load_exercise", "is_exercise_file", "exercise_files", "SymbolRoles"]
 
-_TOP_KEYS = ("id", "number", "title", "statement", "kind") + GRADING_KEYS
+_TOP_KEYS = ("id", "number", "title", "statement", "kind", "figure") + GRADING_KEYS
 _KIND_KEYS = {
     "concept": ("answer", "keywords"),
     "body": ("body", "frames", "want", "values", "units"),
@@ -111,6 +112,7 @@ def _build(r: FieldReader, roles: SymbolRoles, path: Path,
     title = _text(r, ("title",)) if "title" in top else m.Text(es=exercise_id, en=exercise_id)
     statement = _text(r, ("statement",))
     grading = read_grading(r, kind)
+    figure = figure_name(r, kind, _text) if "figure" in top else None
     if kind == "concept":
         problem: m.Problem = _concept(r)
     elif kind == "body":
@@ -119,7 +121,7 @@ def _build(r: FieldReader, roles: SymbolRoles, path: Path,
         problem = robot_problem(r, roles, _want(r, m.ROBOT_WANTS))
     return m.Exercise(id=exercise_id, number=number, title=title, statement=statement, kind=kind,
                       problem=problem, source=path, points=grading.points, symbols=symbols or {},
-                      grading=grading)
+                      grading=grading, figure=figure, figure_references=figure_references(r))
 
 
 def _text(r: FieldReader, path: tuple) -> m.Text:

@@ -19,7 +19,7 @@ __all__ = [
     "Text", "ConceptProblem", "Frame", "Region", "Body", "Part", "Quantity", "BodyProblem",
     "Link", "Friction", "Motor", "Tool", "Robot", "RobotState", "RobotProblem", "Exercise", "Problem",
     "SHAPES", "PART_SHAPES", "BODY_WANTS", "ROBOT_WANTS", "METHODS", "Grading", "PARTIAL_CREDITS",
-    "FOLLOW_THROUGH_RELATIONS",
+    "FOLLOW_THROUGH_RELATIONS", "FigureName", "FigureReference",
 ]
 
 SHAPES = ("cuboid", "cylinder", "tube", "cone", "sphere", "rod", "custom", "point", "composite")
@@ -289,6 +289,25 @@ class Grading:
 
 
 @dataclass(frozen=True)
+class FigureName:
+    """An exercise's ``figure:`` key: the ``label`` statements cite as ``{fig:label}`` and an
+    optional ``caption`` (the default names what is drawn); ``line`` locates the label."""
+
+    label: str
+    caption: Text | None = None
+    line: int | None = None
+
+
+@dataclass(frozen=True)
+class FigureReference:
+    """A ``{fig:label}`` in a statement: the ``key`` (``statement.es``) and ``line`` it is on."""
+
+    label: str
+    key: str
+    line: int | None = None
+
+
+@dataclass(frozen=True)
 class Exercise:
     """One exercise file. ``kind`` is ``concept``, ``body`` or ``robot``."""
 
@@ -302,6 +321,8 @@ class Exercise:
     points: Mapping[str, float] = field(default_factory=dict)
     symbols: Mapping[str, sp.Symbol] = field(default_factory=dict)   # every name in the file
     grading: Grading = field(default_factory=Grading)
+    figure: FigureName | None = None
+    figure_references: tuple[FigureReference, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
