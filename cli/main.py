@@ -15,6 +15,7 @@ from typing import Annotated, List
 import typer
 
 from robodyn.solvers.errors import RobodynError
+from robodyn.solvers.exercise.figure_labels import check_figure_labels
 from robodyn.solvers.exercise.loader import load_exercise
 from robodyn.solvers.serialize import solution_to_data
 from robodyn.solvers.solution_cache import cached_solve
@@ -77,8 +78,9 @@ def solve(
 def validate(
     files: Annotated[List[Path], typer.Argument(help="Exercise YAML files to check.")],
 ) -> None:
-    """Check exercise files without solving them: one located message per bad file."""
-    failures = 0
+    """Check exercise files without solving them: one located message per bad file; the
+    files given together are one set (figure labels unique, {fig:label} references known)."""
+    failures, loaded = 0, []
     for file in files:
         try:
             exercise = load_exercise(file)
@@ -86,7 +88,13 @@ def validate(
             failures += 1
             typer.echo(f"error: {error}", err=True)
         else:
+            loaded.append(exercise)
             typer.echo(f"ok: {file} ({exercise.id}, {exercise.kind})")
+    try:   # the files as one set: figure labels unique, every {fig:label} names a figure
+        check_figure_labels(loaded)
+    except RobodynError as error:
+        failures += 1
+        typer.echo(f"error: {error}", err=True)
     if failures:
         raise typer.Exit(USAGE_ERROR)
 

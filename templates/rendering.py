@@ -26,6 +26,7 @@ from robodyn.templates.notation import latex, unicode_block
 from robodyn.solvers.output_files import bounded_name, write_atomic
 from robodyn.solvers.time_limit import stage
 from robodyn.templates import figures
+from robodyn.templates.figure_refs import FigureNumbers, figure_numbers, with_figure_numbers
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
 from robodyn.templates.inline import html_text, latex_to_unicode, md_text, one_line, plain_text, tex_text
@@ -150,7 +151,8 @@ def _untrusted(text: str, fmt: str) -> Any:
     return plain_text(text)
 
 
-def _statement(text: str, fmt: str) -> Any:
+def _statement(text: str, fmt: str, by_label: dict[str, int]) -> Any:
+    text = with_figure_numbers(text, by_label)
     if not text.strip():
         return ""
     if fmt == "md":
@@ -166,7 +168,7 @@ def _heading(exercise, lang: str, word_key: str) -> str:
 
 
 def _exercise_context(solution, fmt: str, lang: str, *, with_solutions: bool,
-                      figure: dict | None) -> dict[str, Any]:
+                      figure: dict | None, by_label: dict[str, int]) -> dict[str, Any]:
     exercise = solution.exercise
     heading = _heading(exercise, lang, "exercise")
     title = one_line(exercise.title.get(lang).strip())
@@ -183,7 +185,7 @@ def _exercise_context(solution, fmt: str, lang: str, *, with_solutions: bool,
         "heading": _untrusted(heading, fmt),
         "plain_heading": heading,
         "anchor": "ex-" + "".join(ch if ch.isalnum() else "-" for ch in str(exercise.id)),
-        "statement": _statement(exercise.statement.get(lang), fmt),
+        "statement": _statement(exercise.statement.get(lang), fmt, by_label),
         "solution_heading": _heading(exercise, lang, "solution"),
         "blocks": blocks,
         "figure": figure,
@@ -196,30 +198,60 @@ def render_solution(solution, fmt: str, lang: str = "es") -> str:
     ``<section>``; its figure embedded)."""
     if fmt not in ("text", "md", "tex", "html"):
         raise OutputError(f"unknown format {fmt!r} for one exercise (text, md, tex or html)")
-    figure = _html_figure(solution, lang) if fmt == "html" else None
-    context = _exercise_context(solution, fmt, lang, with_solutions=True, figure=figure)
+    numbers = figure_numbers([solution])
+    number = numbers.by_exercise[0]
+    if fmt == "html":
+        figure = _html_figure(solution, lang, number)
+    else:
+        figure = _text_figure(solution, lang, number) if fmt == "text" else None
+    context = _exercise_context(solution, fmt, lang, with_solutions=True, figure=figure,
+                                by_label=numbers.by_label)
     return _template(fmt, "exercise").render(context)
 
 
 # -- figures ----------------------------------------------------------------------------------
-def _caption(solution, lang: str) -> str:
+def _caption(solution, lang: str, fmt: str, number: int) -> dict[str, Any]:
+    """The caption's number and text: the file's ``figure.caption`` or one naming what is
+    drawn (a robot's DH convention); ``text`` is safe for ``fmt``, ``plain`` is for alt text."""
     words = catalog(lang).document
-    return words["robot_figure"] if solution.exercise.kind == "robot" else words["body_figure"]
+    exercise = solution.exercise
+    named = exercise.figure.caption if exercise.figure is not None else None
+    if exercise.kind == "robot":      # a robot's caption always names its DH convention
+        problem = exercise.problem
+        convention = words[f"convention_{problem.robot.convention}"]
+        if named is not None:
+            text = named.get(lang).strip() + " " + words["robot_convention"]
+        else:
+            text = words["robot_figure_state" if problem.state is not None else "robot_figure"]
+        text = text.replace("<<convention>>", convention)
+    else:
+        text = named.get(lang).strip() if named is not None else words["body_figure"]
+    return {"number": number, "word": words["figure"], "text": _untrusted(one_line(text), fmt),
+            "plain": f"{words['figure']} {number}. {plain_text(one_line(text))}"}
 
 
-def _html_figure(solution, lang: str) -> dict | None:
+def _text_figure(solution, lang: str, number: int | None) -> dict | None:
+    """The terminal shows no picture, only the caption (so that a reference has its figure)."""
+    return None if number is None else _caption(solution, lang, "text", number)
+
+
+def _html_figure(solution, lang: str, number: int | None) -> dict | None:
+    if number is None:
+        return None
     svg = figures.figure_svg(solution)
     if svg is None:
         return None
-    return {"src": figures.data_uri(svg, "image/svg+xml"), "caption": _caption(solution, lang)}
+    return {"src": figures.data_uri(svg, "image/svg+xml"), **_caption(solution, lang, "html", number)}
 
 
-def _file_figure(solution, lang: str, folder: Path, stem: str, fmt: str,
+def _file_figure(solution, lang: str, number: int | None, folder: Path, stem: str, fmt: str,
                  protect: set[Path], used: set[str]) -> dict | None:
     """Write the figure next to the document; ``src`` is relative to it.
 
     ``used``: the names already written for this document; two ids with one safe name
     (``cone.a``, ``cone-a``) get ``-2``, ``-3``... so each exercise shows its own figure."""
+    if number is None:
+        return None
     suffix = "pdf" if fmt == "tex" else "svg"
     data = figures.figure_pdf(solution) if fmt == "tex" else figures.figure_svg(solution)
     if data is None:
@@ -235,19 +267,19 @@ def _file_figure(solution, lang: str, folder: Path, stem: str, fmt: str,
     name = f"{candidate}.{suffix}"
     used.add(name.casefold())
     write_atomic(folder / name, data, protect=protect)
-    caption = _caption(solution, lang)
-    return {"src": name, "caption": tex_text(caption) if fmt == "tex" else caption}
+    return {"src": name, **_caption(solution, lang, fmt, number)}
 
 
 # -- documents --------------------------------------------------------------------------------
 def _document_text(solutions, fmt: str, lang: str, title: str | None, with_solutions: bool,
-                   figure_for) -> str:
+                   figure_for, numbers: FigureNumbers) -> str:
     words = catalog(lang).document
     if title is None:
         title = words["default_title"] if with_solutions else words["problem_sheet_title"]
     title = one_line(title)
     contexts = [_exercise_context(s, fmt, lang, with_solutions=with_solutions,
-                                  figure=figure_for(s)) for s in solutions]
+                                  figure=figure_for(s, number), by_label=numbers.by_label)
+                for s, number in zip(solutions, numbers.by_exercise)]
     exercise_template = _template(fmt, "exercise")
     exercises = [exercise_template.render(c) for c in contexts]
     if fmt == "html":
@@ -273,6 +305,7 @@ def render_document(solutions, fmt: str, lang: str = "es", *, title: str | None 
         raise OutputError(f"unknown format {fmt!r} (choose one of {', '.join(FORMATS)})")
     solutions = list(solutions)
     protect = {Path(p) for p in protect}
+    numbers = figure_numbers(solutions)        # checks the set's figure labels first
     if fmt == "pdf":
         if out is None:
             raise OutputError("the pdf format needs an output file (-o FILE.pdf)")
@@ -284,16 +317,18 @@ def render_document(solutions, fmt: str, lang: str = "es", *, title: str | None 
             with stage("compiling the PDF"):
                 pdf = compile_pdf(Path(source))
             return write_atomic(Path(out), pdf.read_bytes(), protect=protect)
-    if out is None:
-        figure_for = (lambda s: _html_figure(s, lang)) if fmt == "html" else (lambda s: None)
-        return _document_text(solutions, fmt, lang, title, with_solutions, figure_for)
-    out = Path(out)
-    if fmt in ("tex", "md"):
-        used: set[str] = set()
-        figure_for = lambda s: _file_figure(s, lang, out.parent, out.stem, fmt, protect, used)
-    elif fmt == "html":
-        figure_for = lambda s: _html_figure(s, lang)
+    if fmt == "html":
+        figure_for = lambda s, number: _html_figure(s, lang, number)
+    elif fmt == "text":
+        figure_for = lambda s, number: _text_figure(s, lang, number)
+    elif out is None:      # md and tex as a string: no figure files, the references still hold
+        figure_for = lambda s, number: None
     else:
-        figure_for = lambda s: None
-    text = _document_text(solutions, fmt, lang, title, with_solutions, figure_for)
+        used: set[str] = set()
+        folder, stem = Path(out).parent, Path(out).stem
+        figure_for = lambda s, number: _file_figure(s, lang, number, folder, stem, fmt, protect, used)
+    text = _document_text(solutions, fmt, lang, title, with_solutions, figure_for, numbers)
+    if out is None:
+        return text
+    out = Path(out)
     return write_atomic(out, text, protect=protect)

@@ -5,9 +5,10 @@ id: u05-e08
 number: 8
 kind: body
 title: {es: "Tensor de inercia de un prisma", en: "Inertia tensor of a prism"}
+figure: {label: prism, caption: {es: "Cálculo del tensor de inercia para un prisma.", en: "Finding the inertia tensor of a prism."}}
 statement:
-  es: "Sea el prisma de la Fig. 1. Determinar el tensor de inercia con respecto al sistema de referencia $\\{1\\}$."
-  en: "Consider the prism of Fig. 1. Determine its inertia tensor with respect to frame $\\{1\\}$."
+  es: "Sea el prisma de la Fig. {fig:prism}. Determinar el tensor de inercia con respecto al sistema de referencia $\\{1\\}$."
+  en: "Consider the prism of Fig. {fig:prism}. Determine its inertia tensor with respect to frame $\\{1\\}$."
 body:
   shape: cuboid
   dimensions: {x: b, y: a, z: c}

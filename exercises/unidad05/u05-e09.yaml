@@ -5,9 +5,10 @@ id: u05-e09
 number: 9
 kind: body
 title: {es: "Inercias de un cono", en: "Inertias of a cone"}
+figure: {label: cone, caption: {es: "Cálculo de inercias para un cono.", en: "Finding the inertias of a cone."}}
 statement:
-  es: "Sea el cono de la Fig. 2. Determinar $I_{xx}$, $I_{yy}$ e $I_{zz}$ para el sistema de referencia $\\{1\\}$."
-  en: "Consider the cone of Fig. 2. Determine $I_{xx}$, $I_{yy}$ and $I_{zz}$ for frame $\\{1\\}$."
+  es: "Sea el cono de la Fig. {fig:cone}. Determinar $I_{xx}$, $I_{yy}$ e $I_{zz}$ para el sistema de referencia $\\{1\\}$."
+  en: "Consider the cone of Fig. {fig:cone}. Determine $I_{xx}$, $I_{yy}$ and $I_{zz}$ for frame $\\{1\\}$."
 body:
   shape: cone
   dimensions: {radius: R, height: h}

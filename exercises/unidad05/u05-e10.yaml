@@ -5,9 +5,10 @@ id: u05-e10
 number: 10
 kind: robot
 title: {es: "Dinámica de un manipulador PRR por Newton-Euler", en: "Dynamics of a PRR manipulator by Newton-Euler"}
+figure: {label: prr, caption: {es: "Robot manipulador con configuración PRR.", en: "A manipulator with a PRR configuration."}}
 statement:
-  es: "Empleando las ecuaciones de Newton-Euler, determinar las ecuaciones dinámicas del robot manipulador mostrado en la Fig. 4."
-  en: "Using the Newton-Euler equations, determine the dynamic equations of the manipulator shown in Fig. 4."
+  es: "Empleando las ecuaciones de Newton-Euler, determinar las ecuaciones dinámicas del robot manipulador mostrado en la Fig. {fig:prr}."
+  en: "Using the Newton-Euler equations, determine the dynamic equations of the manipulator shown in Fig. {fig:prr}."
 robot:
   convention: modified
   angles: degrees

@@ -4,9 +4,10 @@ id: u05-e11
 number: 11
 kind: robot
 title: {es: "Dinámica de un robot RRRR por Euler-Lagrange", en: "Dynamics of an RRRR robot by Euler-Lagrange"}
+figure: {label: rrrr, caption: {es: "Cálculo de ecuaciones dinámicas empleando las ecuaciones de EL.", en: "Finding the dynamic equations with the EL equations."}}
 statement:
-  es: "Obtener las ecuaciones dinámicas del robot mostrado en la figura 6 empleando las ecuaciones EL."
-  en: "Obtain the dynamic equations of the robot shown in Figure 6 using the EL equations."
+  es: "Obtener las ecuaciones dinámicas del robot mostrado en la figura {fig:rrrr} empleando las ecuaciones EL."
+  en: "Obtain the dynamic equations of the robot shown in Figure {fig:rrrr} using the EL equations."
 robot:
   convention: modified
   angles: degrees

@@ -17,7 +17,8 @@ from robodyn.solvers.figure_geometry.scene import Edge, Solid
 
 __all__ = ["region_solid", "region_map"]
 
-_STEPS = 17
+_STEPS = {"phi": 49, "theta": 25}     # samples along a coordinate (an angle needs more)
+_OTHER_STEPS = 9
 
 
 def region_map(region: Region, values):
@@ -59,14 +60,16 @@ def _same(a: np.ndarray, b: np.ndarray, tolerance: float) -> bool:
 
 def region_solid(region: Region, values) -> Solid:
     to_space = region_map(region, values)
-    grid = np.linspace(0.0, 1.0, _STEPS)
+    curved = region.coordinates != "cartesian"
+    grids = [np.linspace(0.0, 1.0, _STEPS.get(b[0].name, _OTHER_STEPS) if curved else _OTHER_STEPS)
+             for b in region.bounds]
     faces = {}
     for k in range(3):
         u, v = [j for j in range(3) if j != k]
         for side in (0, 1):
             fractions = [None, None, None]
-            fractions[u], fractions[v] = np.meshgrid(grid, grid, indexing="ij")
-            fractions[k] = np.full((_STEPS, _STEPS), float(side))
+            fractions[u], fractions[v] = np.meshgrid(grids[u], grids[v], indexing="ij")
+            fractions[k] = np.full(fractions[u].shape, float(side))
             faces[(k, side)] = to_space(*fractions)
     size = max(float(np.ptp(np.vstack([f.reshape(-1, 3) for f in faces.values()]), axis=0).max()), 1e-12)
     tolerance = 1e-6 * size
@@ -82,8 +85,8 @@ def region_solid(region: Region, values) -> Solid:
                 if (a, sa) not in kept or (b, sb) not in kept:
                     continue
                 fractions = [None, None, None]
-                fractions[k] = grid
-                fractions[a], fractions[b] = np.full_like(grid, sa), np.full_like(grid, sb)
+                fractions[k] = grids[k]
+                fractions[a], fractions[b] = np.full_like(grids[k], sa), np.full_like(grids[k], sb)
                 points = to_space(*fractions)
                 if float(np.ptp(points, axis=0).max()) > 1e-3 * size:
                     edges.append(Edge(points))
