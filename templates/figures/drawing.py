@@ -26,11 +26,15 @@ _SIMPLE_NAME = re.compile(r"[A-Za-z0-9]{1,8}")
 
 
 def _faces(ax, view: View, solids: tuple[Solid, ...]) -> None:
-    """Every face of every solid that is kept, painted far to near in one collection."""
+    """Every face of every solid that is kept, painted far to near in one collection; then
+    the removed parts' faces, pale, so a hole reads as one."""
+    _paint(ax, view, [s for s in solids if not s.removed], _FACE, 0.55, zorder=1)
+    _paint(ax, view, [s for s in solids if s.removed], np.ones(3), 0.5, zorder=1.5)
+
+
+def _paint(ax, view: View, solids, colour: np.ndarray, alpha: float, zorder: float) -> None:
     quads, depths, colours = [], [], []
     for solid in solids:
-        if solid.removed:
-            continue
         for mesh in solid.meshes:
             corners = np.stack([mesh[:-1, :-1], mesh[1:, :-1], mesh[1:, 1:], mesh[:-1, 1:]], axis=2)
             for quad in corners.reshape(-1, 4, 3):
@@ -39,12 +43,12 @@ def _faces(ax, view: View, solids: tuple[Solid, ...]) -> None:
                     continue
                 quads.append(view.project(quad))
                 depths.append(float(view.depth(quad).mean()))
-                colours.append(np.append(_FACE * view.shade(normal), 0.55))
+                colours.append(np.append(colour * view.shade(normal), alpha))
     if not quads:
         return
     order = np.argsort(depths, kind="stable")
     ax.add_collection(PolyCollection([quads[i] for i in order], facecolors=[colours[i] for i in order],
-                                     edgecolors="none", linewidths=0, zorder=1))
+                                     edgecolors="none", linewidths=0, zorder=zorder))
 
 
 def _runs(points: np.ndarray, seen: np.ndarray):
@@ -141,20 +145,24 @@ def _frames(ax, view: View, scene: Scene, length: float, labels: list[Label],
 def _dimensions(ax, view: View, scene: Scene, labels: list[Label], obstacles: list[np.ndarray],
                 text_of) -> list[np.ndarray]:
     ends = []
-    centre = view.project(scene.points()).mean(axis=0)
+    outline = view.project(scene.points())    # a length's mark goes just outside the body
+    centre = outline.mean(axis=0)
     for mark in scene.dimensions:
         start, end = view.project(mark.start), view.project(mark.end)
         out = _direction(view.project(mark.outward))
         if np.linalg.norm(out) == 0 and np.linalg.norm(mark.outward) > 0:
             out = _direction((start + end) / 2 - centre)
         if np.linalg.norm(mark.outward) > 0:      # a length: beside the body, extension lines
-            shift = 0.09 * scene.size * out
-            a, b = start + shift, end + shift
+            along = _direction(end - start)
+            out = _direction(out - (out @ along) * along)
+            if not out.any():                     # pulled along itself: off the body's centre
+                out = np.array([-along[1], along[0]])
+                out = out if out @ ((start + end) / 2 - centre) >= 0 else -out
             feet = (start, end) if mark.feet is None else tuple(view.project(f) for f in mark.feet)
+            level = max(max(float(f @ out) for f in feet), float((outline @ out).max())) + 0.07 * scene.size
+            a, b = (f + (level - float(f @ out)) * out for f in feet)
             for foot, head in zip(feet, (a, b)):
-                along = head - foot
-                gap = 0.012 * scene.size * _direction(along)
-                ax.plot(*np.column_stack([foot + gap, head + 0.3 * shift]),
+                ax.plot(*np.column_stack([foot + 0.015 * scene.size * out, head + 0.025 * scene.size * out]),
                         color="#555555", linewidth=0.6, zorder=3)
             _arrow(ax, a, b, "#333333", width=0.8, style="<|-|>")
         else:                                     # a radius: from the centre to the rim
