@@ -129,10 +129,11 @@ def _solids(body: Body, values) -> tuple[list[Solid], list[Dimension], list[np.n
             masses.append(position)
             continue
         solid, part_marks = _primitive(part.body, values)
-        solids.append(primitives.placed(solid, position, A, removed=part.remove))
         marks += [Dimension(position + A @ d.start, position + A @ d.end, d.label, A @ d.outward,
-                            None if d.feet is None else tuple(position + A @ f for f in d.feet))
+                            None if d.feet is None else tuple(position + A @ f for f in d.feet),
+                            solid=len(solids))
                   for d in part_marks]
+        solids.append(primitives.placed(solid, position, A, removed=part.remove))
     return solids, marks, masses
 
 

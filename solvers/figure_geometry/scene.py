@@ -38,13 +38,14 @@ class Dimension:
     """A dimension mark from ``start`` to ``end`` labelled with ``label`` (an expression of the
     file, e.g. ``b`` or ``R``); ``outward``: the direction it is pulled off the body (zero for a
     radius drawn inside); ``feet``: the body's points its extension lines start from (None:
-    ``start`` and ``end`` themselves)."""
+    ``start`` and ``end`` themselves); ``solid``: the index of the solid it measures."""
 
     start: np.ndarray
     end: np.ndarray
     label: sp.Expr
     outward: np.ndarray
     feet: tuple[np.ndarray, np.ndarray] | None = None
+    solid: int = 0
 
 
 @dataclass(frozen=True, eq=False)

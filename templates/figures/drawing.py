@@ -83,7 +83,7 @@ def _convex_hull(points: np.ndarray) -> np.ndarray:
 
 
 def _edges(ax, view: View, solids: tuple[Solid, ...]) -> None:
-    seen_lines, hidden_lines = [], []
+    seen_lines, hidden_lines, rods = [], [], []
     for solid in solids:
         for edge in solid.edges:
             if edge.normals is None:
@@ -92,6 +92,9 @@ def _edges(ax, view: View, solids: tuple[Solid, ...]) -> None:
                 seen = view.faces_reader(edge.normals).any(axis=1)
             if len(edge.points) == 2:
                 seen = np.array([seen.all()] * 2)
+            if not solid.meshes:        # a rod: a bar, not an edge
+                rods.append(view.project(edge.points))
+                continue
             for run, visible in _runs(edge.points, seen):
                 line = view.project(run)
                 (seen_lines if visible and not solid.removed else hidden_lines).append(line)
@@ -103,6 +106,8 @@ def _edges(ax, view: View, solids: tuple[Solid, ...]) -> None:
                                      capstyle="round", joinstyle="round"))
     ax.add_collection(LineCollection(hidden_lines, colors=_EDGE, linewidths=0.8, zorder=2,
                                      linestyles=(0, (4, 3))))
+    ax.add_collection(LineCollection(rods, colors="#7b8794", linewidths=4.0, zorder=2.8,
+                                     capstyle="round"))
 
 
 def _arrow(ax, start, end, colour, width=1.3, style="-|>", zorder=4):
@@ -142,11 +147,16 @@ def _frames(ax, view: View, scene: Scene, length: float, labels: list[Label],
     return tips
 
 
+def _solid_points(scene: Scene, index: int) -> np.ndarray:
+    solid = scene.solids[index] if index < len(scene.solids) else None
+    parts = [] if solid is None else [m.reshape(-1, 3) for m in solid.meshes] + [e.points for e in solid.edges]
+    return np.vstack(parts) if parts else scene.points()
+
+
 def _dimensions(ax, view: View, scene: Scene, labels: list[Label], obstacles: list[np.ndarray],
                 text_of) -> list[np.ndarray]:
     ends = []
-    outline = view.project(scene.points())    # a length's mark goes just outside the body
-    centre = outline.mean(axis=0)
+    centre = view.project(scene.points()).mean(axis=0)
     for mark in scene.dimensions:
         start, end = view.project(mark.start), view.project(mark.end)
         out = _direction(view.project(mark.outward))
@@ -159,6 +169,7 @@ def _dimensions(ax, view: View, scene: Scene, labels: list[Label], obstacles: li
                 out = np.array([-along[1], along[0]])
                 out = out if out @ ((start + end) / 2 - centre) >= 0 else -out
             feet = (start, end) if mark.feet is None else tuple(view.project(f) for f in mark.feet)
+            outline = view.project(_solid_points(scene, mark.solid))   # just outside its solid
             level = max(max(float(f @ out) for f in feet), float((outline @ out).max())) + 0.07 * scene.size
             a, b = (f + (level - float(f @ out)) * out for f in feet)
             for foot, head in zip(feet, (a, b)):

@@ -3,6 +3,7 @@ unequal symbols drawn unequal), the drawing's artists (every label present, no t
 boxes overlapping, the body filling most of the frame) and the bytes (reproducible, vector)."""
 
 import dataclasses
+import functools
 import itertools
 from pathlib import Path
 
@@ -31,14 +32,21 @@ class _Unsolved:
     results: dict = dataclasses.field(default_factory=dict)
 
 
+@functools.lru_cache(maxsize=None)
+def _solution(path: Path):
+    """A body solved once for the module; a robot's figure needs no solving."""
+    exercise = load_exercise(path)
+    return solve(exercise) if exercise.kind == "body" else _Unsolved(exercise)
+
+
 @pytest.fixture(scope="module")
 def prism():
-    return solve(load_exercise(UNIT / "u05-e08.yaml"))
+    return _solution(UNIT / "u05-e08.yaml")
 
 
 @pytest.fixture(scope="module")
 def cone():
-    return solve(load_exercise(UNIT / "u05-e09.yaml"))
+    return _solution(UNIT / "u05-e09.yaml")
 
 
 def _drawn(solution):
@@ -109,8 +117,7 @@ CASES = [UNIT / "u05-e08.yaml", UNIT / "u05-e09.yaml", UNIT / "u05-e10.yaml", UN
 
 @pytest.mark.parametrize("path", CASES, ids=lambda p: p.stem)
 def test_no_two_labels_overlap_and_all_stay_in_the_frame(path):
-    exercise = load_exercise(path)
-    solution = solve(exercise) if exercise.kind == "body" else _Unsolved(exercise)
+    solution = _solution(path)
     figure, renderer, texts = _drawn(solution)
     boxes = [t.get_window_extent(renderer) for t in texts]
     frame = figure.bbox
@@ -127,8 +134,7 @@ def test_no_two_labels_overlap_and_all_stay_in_the_frame(path):
 
 @pytest.mark.parametrize("name", ["u05-e08", "u05-e09"])
 def test_the_body_fills_most_of_the_frame_with_no_axes_box(name):
-    solution = solve(load_exercise(UNIT / f"{name}.yaml"))
-    figure, renderer, _ = _drawn(solution)
+    figure, renderer, _ = _drawn(_solution(UNIT / f"{name}.yaml"))
     (ax,) = figure.axes
     assert not ax.axison                                   # no box, ticks or grid
     faces = next(c for c in ax.collections if type(c).__name__ == "PolyCollection")
