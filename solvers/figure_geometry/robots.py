@@ -32,7 +32,8 @@ def frame_poses(problem: RobotProblem) -> list[tuple[str, np.ndarray]]:
     values = figure_values(problem, free)
     poses, pose = [("0", np.eye(4))], np.eye(4)
     for name, row in zip(frame_names(robot), rows):
-        pose = pose @ numeric(dh_transform(robot.convention, *row), values).reshape(4, 4)
+        numbers = [sp.Float(float(numeric(entry, values))) for entry in row]   # then cos, sin of numbers
+        pose = pose @ np.array(dh_transform(robot.convention, *numbers), dtype=float)
         poses.append((name, pose))
     return poses
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from matplotlib.transforms import Bbox
 
 __all__ = ["Label", "place_labels", "candidate_offsets"]
 
@@ -58,10 +59,15 @@ def place_labels(ax, labels: list[Label], renderer, obstacles: np.ndarray,
                              fontsize=label.size, color=label.colour, zorder=6,
                              annotation_clip=False)
         artist.set_parse_math(label.math)
+        # the box's size does not depend on where it is: measure once, move it by arithmetic
+        first = artist.get_window_extent(renderer)
+        anchor = ax.transData.transform(label.anchor)
+        points = ax.figure.dpi / 72.0
         best, best_cost = label.offsets[0], None
         for offset in label.offsets:
-            artist.set_position(offset)
-            box = artist.get_window_extent(renderer).expanded(1.0, 1.0).padded(gap)
+            centre = anchor + np.asarray(offset) * points
+            box = Bbox.from_bounds(centre[0] - first.width / 2 - gap, centre[1] - first.height / 2 - gap,
+                                   first.width + 2 * gap, first.height + 2 * gap)
             covered = ((blocked[:, 0] > box.x0) & (blocked[:, 0] < box.x1)
                        & (blocked[:, 1] > box.y0) & (blocked[:, 1] < box.y1)).sum()
             cost = (sum(_overlap(box, other) for other in placed_boxes) + 50 * _outside(box, frame)
