@@ -127,6 +127,8 @@ def _texts(exercise, lang: str):
         return f"{name}.{used}", text.get(lang)
     yield chosen(exercise.title, "title")
     yield chosen(exercise.statement, "statement")
+    if getattr(exercise, "figure", None) is not None and exercise.figure.caption is not None:
+        yield chosen(exercise.figure.caption, "figure.caption")
     answer = getattr(exercise.problem, "answer", None)
     if answer is not None:
         yield chosen(answer, "answer")

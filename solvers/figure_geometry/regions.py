@@ -17,7 +17,7 @@ from robodyn.solvers.figure_geometry.scene import Edge, Solid
 
 __all__ = ["region_solid", "region_map"]
 
-_STEPS = {"phi": 49, "theta": 25}     # samples along a coordinate (an angle needs more)
+_STEPS = {"phi": 41, "theta": 17}     # samples along a coordinate (an angle needs more)
 _OTHER_STEPS = 9
 
 

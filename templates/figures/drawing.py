@@ -43,12 +43,14 @@ def _paint(ax, view: View, solids, colour: np.ndarray, alpha: float, zorder: flo
                     continue
                 quads.append(view.project(quad))
                 depths.append(float(view.depth(quad).mean()))
-                colours.append(np.append(colour * view.shade(normal), alpha))
+                # opaque, the colour seen through ``alpha`` over white: no seams between quads
+                colours.append(1 - alpha * (1 - colour * view.shade(normal)))
     if not quads:
         return
     order = np.argsort(depths, kind="stable")
-    ax.add_collection(PolyCollection([quads[i] for i in order], facecolors=[colours[i] for i in order],
-                                     edgecolors="none", linewidths=0, zorder=zorder))
+    shown = [colours[i] for i in order]
+    ax.add_collection(PolyCollection([quads[i] for i in order], facecolors=shown, edgecolors=shown,
+                                     linewidths=0.35, zorder=zorder))
 
 
 def _runs(points: np.ndarray, seen: np.ndarray):
