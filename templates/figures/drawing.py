@@ -84,7 +84,8 @@ def _convex_hull(points: np.ndarray) -> np.ndarray:
     return np.array(hull + hull[:1])
 
 
-def _edges(ax, view: View, solids: tuple[Solid, ...]) -> None:
+def _edges(ax, view: View, solids: tuple[Solid, ...]) -> list[np.ndarray]:
+    """Draw the edges and outlines; return the lines drawn solid (for the labels to avoid)."""
     seen_lines, hidden_lines, rods = [], [], []
     for solid in solids:
         for edge in solid.edges:
@@ -110,6 +111,7 @@ def _edges(ax, view: View, solids: tuple[Solid, ...]) -> None:
                                      linestyles=(0, (4, 3))))
     ax.add_collection(LineCollection(rods, colors="#7b8794", linewidths=4.0, zorder=2.8,
                                      capstyle="round"))
+    return seen_lines + rods
 
 
 def _arrow(ax, start, end, colour, width=1.3, style="-|>", zorder=4):
@@ -147,6 +149,15 @@ def _frames(ax, view: View, scene: Scene, length: float, labels: list[Label],
         labels.append(Label("{%s}" % frame.name, tuple(origin), candidate_offsets(away, (10, 14, 19, 26, 34)),
                             size=12))
     return tips
+
+
+def _along(line: np.ndarray, step: float) -> np.ndarray:
+    """Points every ``step`` along a polyline."""
+    pieces = [line[:1]]
+    for a, b in zip(line[:-1], line[1:]):
+        count = max(int(np.linalg.norm(b - a) / step), 1)
+        pieces.append(a + np.outer(np.arange(1, count + 1) / count, b - a))
+    return np.vstack(pieces)
 
 
 def _solid_points(scene: Scene, index: int) -> np.ndarray:
@@ -190,9 +201,11 @@ def _dimensions(ax, view: View, scene: Scene, labels: list[Label], obstacles: li
     return ends
 
 
-def _links(ax, view: View, scene: Scene) -> None:
-    for path in scene.links:
-        ax.plot(*view.project(path).T, color="#6b6b6b", linewidth=3.2, solid_capstyle="round",
+def _links(ax, view: View, scene: Scene) -> list[np.ndarray]:
+    """Draw a robot's links and its base; return the links as drawn."""
+    drawn = [view.project(path) for path in scene.links]
+    for path in drawn:
+        ax.plot(*path.T, color="#6b6b6b", linewidth=3.2, solid_capstyle="round",
                 solid_joinstyle="round", zorder=2.5)
     if scene.kind == "robot" and scene.frames:      # the base: a ground line under frame {0}
         base = view.project(scene.frames[0].origin)
@@ -202,6 +215,7 @@ def _links(ax, view: View, scene: Scene) -> None:
         hatch = [[(base[0] + t, base[1]), (base[0] + t - 0.03 * scene.size, base[1] - 0.03 * scene.size)]
                  for t in np.linspace(-half + 0.03 * scene.size, half, 6)]
         ax.add_collection(LineCollection(hatch, colors="#333333", linewidths=0.8, zorder=2))
+    return drawn
 
 
 def _limits(figure, ax, points: np.ndarray, margin: float) -> None:
@@ -229,13 +243,13 @@ def draw_scene(figure, scene: Scene, text_of) -> None:
     ax.set_axis_off()
     ax.set_aspect("equal", adjustable="datalim")
     view = choose_view(scene)
-    _links(ax, view, scene)
+    links = _links(ax, view, scene)
     _faces(ax, view, scene.solids)
-    _edges(ax, view, scene.solids)
+    drawn = _edges(ax, view, scene.solids)
     for point in scene.masses:
         ax.plot(*view.project(point), marker="o", markersize=6, color="#222222", zorder=5)
     labels: list[Label] = []
-    obstacles: list[np.ndarray] = []     # arrows (data points) labels keep off
+    obstacles = [_along(line, 0.02 * scene.size) for line in drawn + links]   # lines labels keep off
     triad = (0.28 if scene.kind == "body" else 0.13) * scene.size
     extent = [view.project(scene.points())]
     extent += [np.array(_dimensions(ax, view, scene, labels, obstacles, text_of)).reshape(-1, 2)]

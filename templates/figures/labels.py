@@ -1,6 +1,7 @@
 """Label placement: each label goes to the first of its candidate offsets where its rendered
-box overlaps no label placed before it and stays inside the figure (greedy; a label with no
-free place takes the one that overlaps least).
+box overlaps no label placed before it, stays inside the figure and covers no drawn line
+(greedy; a label with no free place takes the one that costs least: overlapping a label or
+leaving the figure costs far more than covering a line).
 """
 
 from __future__ import annotations
@@ -49,7 +50,7 @@ def _outside(box, frame) -> float:
 def place_labels(ax, labels: list[Label], renderer, obstacles: np.ndarray,
                  gap: float = 1.5) -> list:
     """Add every label to ``ax`` (an annotation each); return the annotations. A label also
-    keeps off the ``obstacles`` (data points along arrows) where it can."""
+    keeps off the ``obstacles`` (data points along arrows and edges) where it can."""
     frame = ax.figure.bbox
     blocked = ax.transData.transform(obstacles) if len(obstacles) else np.zeros((0, 2))
     placed_boxes, artists = [], []
@@ -70,8 +71,9 @@ def place_labels(ax, labels: list[Label], renderer, obstacles: np.ndarray,
                                    first.width + 2 * gap, first.height + 2 * gap)
             covered = ((blocked[:, 0] > box.x0) & (blocked[:, 0] < box.x1)
                        & (blocked[:, 1] > box.y0) & (blocked[:, 1] < box.y1)).sum()
-            cost = (sum(_overlap(box, other) for other in placed_boxes) + 50 * _outside(box, frame)
-                    + 20.0 * covered)
+            # another label's box or the frame's edge first, then the lines, are what to avoid
+            cost = (1e4 * sum(_overlap(box, other) for other in placed_boxes)
+                    + 1e4 * _outside(box, frame) + 150.0 * covered)
             if best_cost is None or cost < best_cost:
                 best, best_cost = offset, cost
             if cost == 0:
