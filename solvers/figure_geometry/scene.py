@@ -5,7 +5,7 @@ Coordinates are those of the body's shape frame or of the robot's base frame {0}
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
@@ -71,7 +71,6 @@ class Scene:
     links: tuple[np.ndarray, ...] = ()
     size: float = 1.0
     convention: str | None = None
-    extras: dict = field(default_factory=dict)
 
     def points(self) -> np.ndarray:
         """Every point of the scene's geometry (solids, links, masses, frame origins)."""
