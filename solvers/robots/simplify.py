@@ -21,9 +21,12 @@ from functools import lru_cache
 from typing import Iterable, Sequence
 
 import sympy as sp
+from sympy.core.exprtools import gcd_terms
+from sympy.core.mul import _keep_coeff
 
 from robodyn.solvers.expressions.numbers import as_sympy
 from robodyn.solvers.expressions.trig import vanishes  # the one exact zero test, re-exported
+from robodyn.solvers.robots.expansion import expand_polynomial
 
 __all__ = ["readable", "readable_matrix", "simplify_trig", "combine_trig", "vanishes",
            "matrices_equal"]
@@ -129,7 +132,7 @@ def combine_trig(expr: sp.Expr) -> sp.Expr:
     >>> combine_trig(sp.cos(t2)*sp.cos(t3) - sp.sin(t2)*sp.sin(t3) + sp.sin(t2)**2 + sp.cos(t2)**2)
     cos(theta2 + theta3) + 1
     """
-    expr = sp.expand(expr)
+    expr = expand_polynomial(expr)
     if expr.has(sp.Float):
         # Float coefficients never match exactly: the pair search would only cost time.
         return expr
@@ -140,11 +143,13 @@ def _degree(term: sp.Expr) -> int:
     return sum(int(e) for b, e in term.as_powers_dict().items() if not b.is_number)
 
 
+@lru_cache(maxsize=8192)
 def _factor_inner(poly: sp.Expr) -> sp.Expr:
     """Factor a small polynomial if that gives a shorter product (``L3² + 2 L3 l3 + l3²``).
 
     Sums of degree-1 terms are left to ``factor_terms``; factors that are pure trig sums
-    (``(c4 - s4)(c4 + s4)``) are refused: the source never writes them.
+    (``(c4 - s4)(c4 + s4)``) are refused: the source never writes them. Cached: the same
+    coefficient comes back in many entries (a generic arm asks five times per polynomial).
     """
     if not isinstance(poly, sp.Add) or len(poly.args) > 8:
         return poly
@@ -161,9 +166,40 @@ def _factor_inner(poly: sp.Expr) -> sp.Expr:
     return poly
 
 
+@lru_cache(maxsize=32768)
+def _factor_terms(expr: sp.Expr) -> sp.Expr:
+    """``sympy.factor_terms(expr)`` (its default flags), with every sub-result cached.
+
+    The same recursion as sympy's (content and primitive part, a common -1 taken out,
+    ``gcd_terms`` of the sums), but sympy's recursion re-walks every factored coefficient
+    each time it reappears inside a larger sum; here each subexpression is done once.
+    """
+    if expr.is_Atom:
+        return expr
+    if expr.is_Pow or expr.is_Function:
+        args = tuple(_factor_terms(a) for a in expr.args)
+        return expr if args == expr.args else expr.func(*args)
+    content, primitive = expr.as_content_primitive(radical=False, clear=False)
+    if primitive.is_Add:
+        terms = [_factor_terms(a) for a in primitive.args]
+        if not any(a.as_coeff_Mul()[0].extract_multiplicatively(-1) is None for a in terms):
+            content, terms = -content, [-a for a in terms]
+        special = {}   # unevaluated products in exponents, which gcd_terms would rewrite
+        for k, a in enumerate(terms):
+            exponent = a.as_base_exp()[1]
+            if exponent.is_Mul and exponent != sp.Mul(*exponent.args):
+                terms[k] = sp.Dummy()
+                special[terms[k]] = a
+        primitive = gcd_terms(sp.Add._from_args(terms), isprimitive=True, clear=False,
+                              fraction=False).xreplace(special)
+    elif primitive.args:
+        primitive = primitive.func(*[_factor_terms(a) for a in primitive.args])
+    return _keep_coeff(content, primitive, clear=False, sign=True)
+
+
 @lru_cache(maxsize=8192)
 def _simplify_cached(expr: sp.Expr, grouping: frozenset) -> sp.Expr:
-    expr = sp.expand(expr)
+    expr = expand_polynomial(expr)
     if expr.is_number or not isinstance(expr, sp.Add) or expr.has(sp.Float):
         return expr
     if _trig_atoms(expr):
@@ -185,11 +221,11 @@ def _simplify_cached(expr: sp.Expr, grouping: frozenset) -> sp.Expr:
         inner_terms = [_factor_inner(sp.Add(*rests)) * trig for trig, rests in by_trig.items()]
         inner = sp.Add(*inner_terms)
         if 1 < len(inner_terms) <= 4:
-            refactored = _factor_inner(sp.expand(inner))
+            refactored = _factor_inner(expand_polynomial(inner))
             if isinstance(refactored, sp.Mul):
                 inner = refactored
         pieces.append(mass * inner)
-    return sp.factor_terms(sp.Add(*pieces))
+    return _factor_terms(sp.Add(*pieces))
 
 
 def simplify_trig(expr: sp.Expr, grouping: Iterable[sp.Symbol] = ()) -> sp.Expr:
@@ -222,7 +258,7 @@ def readable(expr: sp.Expr, qd: Sequence[sp.Symbol] = (), qdd: Sequence[sp.Symbo
     returned as one ``Add``; the printer orders them.
     """
     motion = frozenset(qd) | frozenset(qdd)
-    expr = sp.expand(as_sympy(expr))
+    expr = expand_polynomial(as_sympy(expr))
     collected: dict[sp.Expr, list[sp.Expr]] = {}
     for term in sp.Add.make_args(expr):
         monomial, coefficient = _split(term, motion)
