@@ -14,6 +14,7 @@ from pathlib import Path
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.pycode import PythonCodePrinter
 
 from robodyn.solvers.errors import OutputError
 from robodyn.solvers.export.names import DOCS, QUANTITIES, Names, header_lines
@@ -40,6 +41,22 @@ class _NumpyPrinter(NumPyPrinter):
         return repr(float(expr))
 
 
+class _MathPrinter(PythonCodePrinter):
+    """Plain-float Python (``math.sin`` ...), small integer powers as products."""
+
+    def _print_Pow(self, expr, rational=False):
+        base, exp = expr.base, expr.exp
+        if exp.is_Integer and 1 < exp <= 4:
+            factor = self.parenthesize(base, 60)
+            return "*".join([factor] * int(exp))
+        if exp == sp.S.Half:
+            return f"math.sqrt({self._print(base)})"
+        return super()._print_Pow(expr, rational)
+
+    def _print_Float(self, expr):
+        return repr(float(expr))
+
+
 def _check_python_names(names: Names) -> None:
     for name in names.parameters:
         if not name.isidentifier() or keyword.iskeyword(name) or name in _RESERVED_PYTHON \
@@ -53,6 +70,25 @@ def _check_python_names(names: Names) -> None:
 CHUNK = 4096
 
 _PYTHON_PRELUDE = [
+    "def _one_state(arrays, params):",
+    "    \"\"\"Each array as a list of N numbers when every array is one state and every",
+    "    parameter a number (the plain-float path), else None.\"\"\"",
+    "    for p in params:",
+    "        if not isinstance(p, _NUMBERS):",
+    "            return None",
+    "    states = []",
+    "    for a in arrays:",
+    "        if type(a) is numpy.ndarray:",
+    "            if a.shape != (N,) or a.dtype.kind not in 'biuf':",
+    "                return None",
+    "            states.append(a.tolist())",
+    "        elif type(a) in (list, tuple) and len(a) == N and all(isinstance(x, _NUMBERS) for x in a):",
+    "            states.append(a)",
+    "        else:",
+    "            return None",
+    "    return states",
+    "",
+    "",
     "def _inputs(*arrays):",
     "    \"\"\"Arrays (N,) or (B, N) -> joint-first (N, count) arrays, the batch shape.\"\"\"",
     "    arrays = [numpy.asarray(a, dtype=float) for a in arrays]",
@@ -140,8 +176,9 @@ def python_module(model: CSEModel, source: str = "an exercise") -> str:
     out = ['"""' + "\n".join(header_lines(model, names, source)),
            "",
            "Each function takes arrays of shape (N,) or a batch (B, N) and returns (N,), (N, N)",
-           "or (B, N), (B, N, N). NumPy only.", '"""', "", "import numpy", "",
-           f"N = {n}", f"PARAMETERS = {names.parameters!r}", f"CHUNK = {CHUNK}", "", "",
+           "or (B, N), (B, N, N). NumPy only.", '"""', "", "import math", "", "import numpy", "",
+           f"N = {n}", f"PARAMETERS = {names.parameters!r}", f"CHUNK = {CHUNK}",
+           "_NUMBERS = (int, float, numpy.integer, numpy.floating)", "", "",
            *_PYTHON_PRELUDE]
     params = dict(zip(names.parameters, (f"p{i}" for i in range(1, len(names.parameters) + 1))))
     idents = ", ".join(params.values())
@@ -179,16 +216,42 @@ def python_module(model: CSEModel, source: str = "an exercise") -> str:
                                   {s.name for s in entry.free_symbols}))
         temps = {name for _, reads in lines for name in reads}
         out += _released(lines, temps)
+        out += _scalar_kernel(quantity, inputs, n, assignments, outputs, used, list(params.values()))
         shape = f"({n},)" if outputs.cols == 1 else f"({n}, {n})"
+        raw = ", ".join(params)
         out += ["", "", f"def {quantity}({', '.join(inputs)}{star}{kwargs}):",
                 f"    \"\"\"{DOCS[quantity]}\"\"\"",
-                f"    arrays, batch = _inputs({', '.join(inputs)})"]
+                f"    _one = _one_state(({', '.join(inputs)},), ({raw}{',' if len(params) == 1 else ''}))",
+                "    if _one is not None:",
+                f"        return numpy.array(_{quantity}_scalar(*_one{''.join(', ' + name for name in params)}))"
+                + ("" if outputs.cols == 1 else f".reshape({n}, {n})"),
+                f"    _arrays, _batch = _inputs({', '.join(inputs)})"]
         # Parameters first: a parameter may be named like an internal local (q1, x3).
         for name, ident in params.items():
             out.append(f"    {ident} = numpy.asarray({name}, dtype=float)")
-        out.append(f"    return _run(_{quantity}_kernel, arrays, batch, {shape}, "
+        out.append(f"    return _run(_{quantity}_kernel, _arrays, _batch, {shape}, "
                    f"({idents}{',' if len(params) == 1 else ''}))")
     return "\n".join(out) + "\n"
+
+
+def _scalar_kernel(quantity: str, inputs, n: int, assignments, outputs, used: set[str],
+                   params: list[str]) -> list[str]:
+    """``_<quantity>_scalar``: one state in plain floats (``math``), the entries as a tuple
+    (row-major for a matrix). Python's float arithmetic costs a few tens of nanoseconds an
+    operation where a NumPy call on a 1-element array costs a microsecond."""
+    printer = _MathPrinter()
+    signature = ", ".join(inputs) + "".join(f", {p}" for p in params)
+    lines = ["", "", f"def _{quantity}_scalar({signature}):",
+             f"    \"\"\"{quantity} of one state: lists of N floats in, a flat tuple out.\"\"\""]
+    for kind in inputs:
+        targets = [f"{kind}{i}" if f"{kind}{i}" in used else "_" for i in range(1, n + 1)]
+        if any(t != "_" for t in targets):
+            lines.append(f"    {', '.join(targets)}{',' if n == 1 else ''} = {kind}")
+    for temp, expr in assignments:
+        lines.append(f"    {temp} = {printer.doprint(expr)}")
+    entries = [printer.doprint(e) if e != 0 else "0.0" for e in outputs]
+    lines.append(f"    return ({', '.join(entries)}{',' if len(entries) == 1 else ''})")
+    return lines
 
 
 _SHAPES = {"tau": "(N, count)", "M": "(N, N, count)", "C": "(N, N, count)", "G": "(N, count)"}

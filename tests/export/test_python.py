@@ -67,3 +67,49 @@ def test_generated_python_batch_across_chunks_matches_single_states_and_pinocchi
     assert C.shape == (3, 6, 6)
     np.testing.assert_allclose(C[2], coriolis_matrix(PUMA, q[0], qd[2]), atol=TOLERANCE)
     np.testing.assert_allclose(G, gravity_vector(PUMA, q[0]), atol=TOLERANCE)
+
+
+def test_generated_python_single_state_plain_float_path_matches_pinocchio_and_the_batch(tmp_path, exercise_model, import_module):
+    # One state (array, list or tuple, ints allowed) takes the plain-float path; the same
+    # state inside a batch takes the NumPy path: both equal Pinocchio's.
+    path = tmp_path / "puma.py"
+    path.write_text(python_module(exercise_model("robots/puma560.yaml")))
+    puma = import_module(path)
+    q, qd, qdd = states(6, 3, seed=29)
+    batch_tau, batch_M, batch_C = puma.tau(q, qd, qdd), puma.M(q), puma.C(q, qd)
+    for k in range(3):
+        for convert in (np.asarray, list, tuple):
+            tau = puma.tau(convert(q[k]), convert(qd[k]), convert(qdd[k]))
+            assert isinstance(tau, np.ndarray) and tau.shape == (6,)
+            np.testing.assert_allclose(tau, inverse_dynamics(PUMA, q[k], qd[k], qdd[k]), atol=TOLERANCE)
+            np.testing.assert_allclose(tau, batch_tau[k], atol=1e-12)
+        M = puma.M(list(q[k]))
+        assert M.shape == (6, 6)
+        np.testing.assert_allclose(M, mass_matrix(PUMA, q[k]), atol=TOLERANCE)
+        np.testing.assert_allclose(M, batch_M[k], atol=1e-12)
+        np.testing.assert_allclose(puma.C(q[k], qd[k]), batch_C[k], atol=1e-12)
+        np.testing.assert_allclose(puma.G(q[k]), gravity_vector(PUMA, q[k]), atol=TOLERANCE)
+    np.testing.assert_allclose(puma.G([0, 1, 0, 0, 2, 0]), gravity_vector(PUMA, np.array([0., 1, 0, 0, 2, 0])),
+                               atol=TOLERANCE)
+    with pytest.raises(ValueError):
+        puma.tau([0.0] * 5, [0.0] * 5, [0.0] * 5)   # a wrong length still raises on either path
+
+
+def test_generated_python_single_state_with_free_parameters_scalar_and_array(tmp_path, exercise_model, import_module):
+    # Number parameters take the plain-float path; an array parameter broadcasts (NumPy path).
+    model = exercise_model("unidad05/u05-e10.yaml")
+    path = tmp_path / "prr.py"
+    path.write_text(python_module(model))
+    prr = import_module(path)
+    params = {name: E10[name] for name in prr.PARAMETERS}
+    q, qd, qdd = states(3, 2, seed=5)
+    oracle = e10_oracle(E10)
+    np.testing.assert_allclose(prr.tau(q[0], qd[0], qdd[0], **params),
+                               inverse_dynamics(oracle, q[0], qd[0], qdd[0]), atol=TOLERANCE)
+    np.testing.assert_allclose(prr.M(q[1], **params), mass_matrix(oracle, q[1]), atol=TOLERANCE)
+    doubled = dict(params, m3=np.array([params["m3"], 2 * params["m3"]]))
+    G = prr.G(q, **doubled)
+    assert G.shape == (2, 3)
+    np.testing.assert_allclose(G[0], prr.G(q[0], **params), atol=1e-12)
+    np.testing.assert_allclose(G[1], gravity_vector(e10_oracle(dict(E10, m3=2 * E10["m3"])), q[1]),
+                               atol=TOLERANCE)
