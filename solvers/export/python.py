@@ -138,6 +138,33 @@ def _released(lines: list[tuple[str, set[str]]], temps: set[str]) -> list[str]:
     return out
 
 
+def _accumulated(temp: str, expr, printer, reads: set[str], varying: set[str]
+                 ) -> list[tuple[str, set[str]]]:
+    """``temp = t0 + t1 + ...`` as ``temp = t0`` then ``temp += t1`` ...: one fresh array per
+    sum instead of one per addition (NumPy elides temporaries only for arrays over 256 kB).
+    The first term must make a fresh array of the state's shape (a product or negation
+    reading a varying name), so the in-place updates never touch an input or a parameter."""
+    if not expr.is_Add or not reads & varying:
+        return [(f"    {temp} = {printer.doprint(expr)}", reads)]
+    terms = list(expr.args)
+
+    def fresh(term):
+        negation = len(term.args) == 2 and term.args[0] is sp.S.NegativeOne
+        return term.is_Mul and not negation and bool({s.name for s in term.free_symbols} & varying)
+
+    first = next((t for t in terms if fresh(t)), None)
+    if first is None:
+        return [(f"    {temp} = {printer.doprint(expr)}", reads)]
+    terms.remove(first)
+    lines = [(f"    {temp} = {printer.doprint(first)}", {s.name for s in first.free_symbols})]
+    for term in terms:
+        negative = term.is_Mul and term.args[0].is_Number and term.args[0] < 0
+        body = -term if negative else term
+        lines.append((f"    {temp} {'-=' if negative else '+='} {printer.doprint(body)}",
+                      {s.name for s in term.free_symbols} | {temp}))
+    return lines
+
+
 def _trig_pairs(assignments) -> dict:
     """{angle: (cos temp, sin temp)} for every angle whose cosine and sine are both named."""
     found: dict = {}
@@ -196,6 +223,9 @@ def python_module(model: CSEModel, source: str = "an exercise") -> str:
                     lines.append((f"    {kind}{i} = {kind}[{i - 1}]", set()))
         pairs = _trig_pairs(assignments)
         done = set()
+        # Names whose value varies with the state: full (count,) arrays, safe to update in place.
+        varying = {f"{kind}{i}" for kind in inputs for i in range(1, n + 1)}
+        varying |= {str(t) for t, e in assignments if e.func in (sp.cos, sp.sin)}
         for temp, expr in assignments:
             if temp in done:
                 continue
@@ -206,7 +236,9 @@ def python_module(model: CSEModel, source: str = "an exercise") -> str:
                 lines += _half_angle(printer.doprint(arg), cos_temp, sin_temp, reads)
                 done |= {cos_temp, sin_temp}
             else:
-                lines.append((f"    {temp} = {printer.doprint(expr)}", reads))
+                lines += _accumulated(str(temp), expr, printer, reads, varying)
+                if reads & varying:
+                    varying.add(str(temp))
         for i in range(outputs.rows):
             for j in range(outputs.cols):
                 entry = outputs[i, j]
