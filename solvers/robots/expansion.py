@@ -21,6 +21,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 import sympy as sp
+from sympy.core.basic import _args_sortkey
 from sympy.polys.domains import QQ
 from sympy.polys.orderings import lex
 from sympy.polys.rings import PolyRing
@@ -28,10 +29,11 @@ from sympy.polys.rings import PolyRing
 __all__ = ["expand_polynomial"]
 
 
-def _generators(expr: sp.Expr) -> set[sp.Expr] | None:
-    """The atoms of ``expr`` as a polynomial (symbols, function values, irrational
-    constants), or None when ``expr`` is not a polynomial in such atoms."""
-    found: set[sp.Expr] = set()
+def _generators(expr: sp.Expr) -> dict[sp.Expr, sp.Expr] | None:
+    """{node: generator} for the atoms of ``expr`` as a polynomial (symbols, function
+    values, irrational constants), or None when ``expr`` is not a polynomial in such atoms.
+    A function value's generator has its arguments expanded, as ``expand`` writes it."""
+    found: dict[sp.Expr, sp.Expr] = {}
     stack = [expr]
     seen: set[sp.Expr] = set()
     while stack:
@@ -42,23 +44,27 @@ def _generators(expr: sp.Expr) -> set[sp.Expr] | None:
         if e.is_Rational:
             continue
         if e.is_Symbol:
-            found.add(e)
+            found[e] = e
         elif e.is_Add or e.is_Mul:
             stack.extend(e.args)
         elif e.is_Pow:
             if e.is_number and not e.has(sp.Float):
-                found.add(e)   # sqrt(3), 2**(1/3): a constant generator
+                found[e] = e   # sqrt(3), 2**(1/3): a constant generator
             elif e.exp.is_Integer and e.exp > 0:
                 stack.append(e.base)
             else:
                 return None
         elif isinstance(e, sp.Function) and not e.has(sp.Float):
-            # expand() expands the arguments too: only arguments already expanded qualify.
-            if any(arg != sp.expand(arg) for arg in e.args):
-                return None
-            found.add(e)
+            # expand() expands the arguments too: sin(2*(a + b)) is sin(2*a + 2*b).
+            if all(_expanded_argument(arg) for arg in e.args):
+                found[e] = e
+            else:
+                generator = e.func(*(sp.expand(arg) for arg in e.args))
+                if not isinstance(generator, sp.Function):
+                    return None
+                found[e] = generator
         elif e.is_number and not e.has(sp.Float) and not e.is_Float:
-            found.add(e)   # pi, E: constant generators
+            found[e] = e   # pi, E: constant generators
         else:
             return None
     return found
@@ -81,9 +87,10 @@ def expand_polynomial(expr: sp.Expr) -> sp.Expr:
     generators = _generators(expr)
     if not generators:
         return sp.expand(expr)
-    ordered = sorted(generators, key=sp.default_sort_key)
+    ordered = sorted(set(generators.values()), key=sp.default_sort_key)
     ring = PolyRing(ordered, QQ, lex)
-    index = {g: k for k, g in enumerate(ordered)}
+    position = {g: k for k, g in enumerate(ordered)}
+    index = {node: position[generator] for node, generator in generators.items()}
     memo: dict[sp.Expr, object] = {}
 
     def read(e: sp.Expr):
@@ -107,7 +114,40 @@ def expand_polynomial(expr: sp.Expr) -> sp.Expr:
         memo[e] = value
         return value
 
-    return read(expr).as_expr()
+    return _as_expr(read(expr), ordered)
+
+
+def _as_expr(poly, generators: list[sp.Expr]) -> sp.Expr:
+    """The polynomial as sympy's canonical sum of products, built directly: each product's
+    factors in ``Mul``'s own order (coefficient first, then by ``_args_sortkey``), the sum's
+    terms in ``Add``'s (constant first). ``PolyElement.as_expr`` would flatten and sort
+    every product again. With a constant generator (sqrt(3)², which is 3) sympy decides."""
+    if any(g.is_number for g in generators):
+        return poly.as_expr()
+    powers: dict[tuple[int, int], sp.Expr] = {}
+    constant, terms = None, []
+    for monomial, coefficient in poly.items():
+        number = sp.Rational(int(coefficient.numerator), int(coefficient.denominator))
+        factors = []
+        for k, exponent in enumerate(monomial):
+            if exponent:
+                factor = powers.get((k, exponent))
+                if factor is None:
+                    factor = powers[(k, exponent)] = generators[k] ** exponent
+                factors.append(factor)
+        if not factors:
+            constant = number
+            continue
+        factors.sort(key=_args_sortkey)
+        if number != 1:
+            factors.insert(0, number)
+        terms.append(factors[0] if len(factors) == 1 else sp.Mul._from_args(factors, True))
+    if constant is None and not terms:
+        return sp.S.Zero
+    terms.sort(key=_args_sortkey)
+    if constant is not None:
+        terms.insert(0, constant)
+    return terms[0] if len(terms) == 1 else sp.Add._from_args(terms, True)
 
 
 def _is_expanded_term(term: sp.Expr) -> bool:
