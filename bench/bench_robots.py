@@ -5,6 +5,11 @@ Rows:
   energies, readable tau, M, C, G, skew-symmetry and every step;
 - seed exercise 10 (PRR, all symbolic), Newton-Euler, same scope;
 - Puma 560 with numeric geometry (symbolic in q, q̇, q̈): tau, M, C, G;
+- the generic RRR arm with a tool (exercises/robots/rrr-generic-tool.yaml: every length,
+  offset, centre of mass and inertia product symbolic, a 30° twist), readable form, side by
+  side with the same solve through sympy's own ``expand``, ``factor`` and ``factor_terms``
+  (the readable path before its sparse-polynomial expansion and cached factoring): the
+  solutions are identical, only the time differs;
 - peer: sympy.physics.mechanics (Kane's method) on the planar elbow arm, for scale.
 
 Puma 560 data: Peter Corke's Robotics Toolbox for Python, ``roboticstoolbox/models/DH/
@@ -18,6 +23,7 @@ from __future__ import annotations
 
 import sys
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import sympy as sp
@@ -53,9 +59,9 @@ def _exercise(robot, method, want):
 
 
 def _timed(label, fn):
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     detail = fn()
-    return label, time.perf_counter() - start, detail
+    return label, time.perf_counter() - start, time.process_time() - cpu, detail
 
 
 def _mechanics_planar_elbow():
@@ -86,9 +92,38 @@ def _mechanics_planar_elbow():
     return sp.simplify(kane.mass_matrix), sp.simplify(kane.forcing)
 
 
+@contextmanager
+def _sympy_simplification():
+    """The readable path with sympy's own expand, factor and factor_terms (caches cleared)."""
+    from robodyn.solvers.robots import simplify
+    saved = (simplify.expand_polynomial, simplify._factor_terms, simplify._evident_factorization)
+    simplify.expand_polynomial, simplify._factor_terms = sp.expand, sp.factor_terms
+    simplify._evident_factorization = lambda poly: None
+    for cached in (simplify._simplify_cached, simplify._factor_inner):
+        cached.cache_clear()
+    try:
+        yield
+    finally:
+        simplify.expand_polynomial, simplify._factor_terms, simplify._evident_factorization = saved
+        for cached in (simplify._simplify_cached, simplify._factor_inner):
+            cached.cache_clear()
+
+
+def _generic_arm(sympy_only: bool) -> int:
+    from robodyn.solvers.exercise.loader import load_exercise
+    from robodyn.solvers.robots import simplify
+    for cached in (simplify._simplify_cached, simplify._factor_inner, simplify._factor_terms):
+        cached.cache_clear()
+    exercise = load_exercise(ROOT / "exercises" / "robots" / "rrr-generic-tool.yaml")
+    if sympy_only:
+        with _sympy_simplification():
+            return len(solve_robot(exercise, "readable").steps)
+    return len(solve_robot(exercise, "readable").steps)
+
+
 def main() -> None:
-    from test_newton_euler import planar_2r
-    from test_seed_robots import e10_robot, e11_robot
+    from support.textbook_robots import planar_2r
+    from support.unit05_robots import e10_robot, e11_robot
     all_wants = ("kinematics", "jacobians", "energies", "dynamics", "matrices", "skew_symmetry")
     rows = [
         _timed("seed e11 RRRR, symbolic, EL: everything + steps",
@@ -103,13 +138,19 @@ def main() -> None:
         _timed("Puma 560, numeric geometry: tau, M, C, G (CSE form, the default)",
                lambda: len(solve_robot(_exercise(puma560(), "newton-euler",
                                                  ("dynamics", "matrices")), "cse").steps)),
+        _timed("generic RRR arm + tool, symbolic, readable form (NE, quiet EL cross-check)",
+               lambda: _generic_arm(False)),
+        _timed("  the same through sympy's expand/factor/factor_terms (the path before)",
+               lambda: _generic_arm(True)),
         _timed("peer: sympy.physics.mechanics Kane, planar 2R (M, forcing)",
                lambda: (_mechanics_planar_elbow(), "M, forcing")[1]),
     ]
     width = max(len(r[0]) for r in rows)
-    print(f"{'case':<{width}}  {'seconds':>8}  detail")
-    for label, seconds, detail in rows:
-        print(f"{label:<{width}}  {seconds:8.2f}  {detail} {'steps' if isinstance(detail, int) else ''}")
+    # CPU seconds are the figure to read on a shared machine; wall seconds include waiting.
+    print(f"{'case':<{width}}  {'wall s':>8}  {'CPU s':>8}  detail")
+    for label, seconds, cpu, detail in rows:
+        print(f"{label:<{width}}  {seconds:8.2f}  {cpu:8.2f}  {detail} "
+              f"{'steps' if isinstance(detail, int) else ''}")
 
 
 if __name__ == "__main__":

@@ -64,6 +64,13 @@ class RecursionLink:
     def massless(self) -> bool:
         return self.mass == 0 and all(e == 0 for row in self.J for e in row)
 
+    @property
+    def axial(self) -> bool:
+        """Only an inertia J_zz about the joint axis is left (no mass, no first moments):
+        the wrist links of most arms after regrouping."""
+        return self.mass == 0 and all(e == 0 for e in self.MS) and self.J[2][2] != 0 and \
+            all(self.J[i][j] == 0 for i in range(3) for j in range(3) if (i, j) != (2, 2))
+
 
 def _rows(matrix: sp.MatrixBase) -> Matrix3:
     return tuple(tuple(matrix[i, j] for j in range(3)) for i in range(3))
@@ -185,30 +192,64 @@ class Chain:
             history.append((wa, wb, dw))
             U = _u_matrix(name, dw, wa, wb, same)
             if body.massless:
-                forces.append((ZERO3, ZERO3))
+                forces.append((ZERO3, ZERO3, None))
+                continue
+            if body.axial:
+                parent = history[k - 1] if k else (ZERO3, ZERO3, ZERO3)
+                forces.append(_axial_wrench(name, body, wa, wb, dw, parent, same))
                 continue
             F = vec(add(scale(body.mass, dv), _matvec_named(name, U, body.MS)))
             Jwa = vec(matvec(body.J, wa))
             gyro = cross(wa, Jwa) if same else \
                 scale(HALF, add(cross(wa, vec(matvec(body.J, wb))), cross(wb, Jwa)))
             N = vec(add(matvec(body.J, dw), gyro, cross(body.MS, dv)))
-            forces.append((F, N))
+            forces.append((F, N, None))
         f, n = (self.tool_force, self.tool_moment) if tool_wrench else (ZERO3, ZERO3)
         R = p = None   # the child's placement; None while the child is the tool frame
+        carried = ZERO3   # the child's own moment already in this frame (an axial child)
         tau: list[sp.Expr] = [sp.S.Zero] * len(self.links)
         for k in range(len(self.links) - 1, first - 1, -1):
             body = self.links[k]
-            F, N = forces[k]
+            F, N, in_parent = forces[k]
             if R is None:   # the tool wrench is already in this frame
                 f_in, n_in = f, n
             else:
                 f_in = vec(matvec(R, f))
-                n_in = add(matvec(R, n), cross(p, f_in))
+                n_in = add(matvec(R, n), cross(p, f_in), carried)
             f = vec(add(f_in, F))
-            n = vec(add(n_in, N))
-            tau[k] = n[2] if body.revolute else f[2]
+            if in_parent is None:
+                n = vec(add(n_in, N))
+                tau[k] = n[2] if body.revolute else f[2]
+                carried = ZERO3
+            else:   # n = n_in + N, with R N handed to the parent ready-made
+                n = vec(n_in)
+                tau[k] = _sum_named(name, n[2], N[2])
+                carried = in_parent
             R, p = body.R, body.p
         return tau[first:]
+
+
+def _sum_named(name, a: sp.Expr, b: sp.Expr) -> sp.Expr:
+    return name(add((a,), (b,))[0])
+
+
+def _axial_wrench(name, body: RecursionLink, wa: Vec, wb: Vec, dw: Vec,
+                  parent: tuple[Vec, Vec, Vec], same: bool) -> tuple[Vec, Vec, Vec]:
+    """(F, N, R N) of a link with only J = J_zz z zᵀ: F = 0, N = J_zz (ω_z ω × z + ω̇_z z)
+    (its z component gives τ), and R N in the parent's frame without any trigonometry:
+    rotations keep cross products, R (ω × z) = (R ω) × (R z) and R ω = ω_parent + q̇ R z,
+    so R (ω × z) = ω_parent × a with a = R z, the joint axis in the parent's frame, a
+    constant column of RotX(α) RotZ(θ). Polarised: ½ (ω_b,z ω_a,parent + ω_a,z ω_b,parent) × a."""
+    zz = body.J[2][2]
+    axis = (body.R[0][2], body.R[1][2], body.R[2][2])
+    spin_acc = name(zz * dw[2])
+    if same:
+        turning = scale(name(zz * wa[2]), cross(parent[0], axis))
+    else:
+        turning = scale(HALF * zz, add(scale(wb[2], cross(parent[0], axis)),
+                                       scale(wa[2], cross(parent[1], axis))))
+    in_parent = tuple(name(e) for e in add(turning, scale(spin_acc, axis)))
+    return ZERO3, (sp.S.Zero, sp.S.Zero, spin_acc), in_parent   # only N_z is read here (τ)
 
 
 def _regrouped(links: list) -> list[tuple[sp.Expr, sp.Matrix, sp.Matrix]]:
