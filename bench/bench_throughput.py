@@ -9,7 +9,11 @@ over 10^5 random states:
 - Pinocchio ``pin.rnea`` called per state from a Python loop (binding overhead included)
   on the same robot built by tests/oracles/pinocchio_dh.py; its C++ cost per call is that
   time minus a Python-loop-with-a-trivial-binding-call baseline (reported as an estimate).
-Every row is the best of three runs. Run: ``python bench/bench_throughput.py [--states 100000]``.
+- the NumPy module's single-state path: one state (an array of N) runs a plain-float
+  kernel (``math``), so its row is the per-call cost a one-state user pays.
+Every row is the best of five runs, timed in CPU seconds of this process (Python's
+``time.process_time``, the C loop's ``CLOCK_PROCESS_CPUTIME_ID``), so that other work on a
+shared machine does not count. Run: ``python bench/bench_throughput.py [--states 100000]``.
 """
 
 from __future__ import annotations
@@ -34,25 +38,25 @@ DRIVER = r"""
 double robodyn_bench_loop(const double *q, const double *qd, const double *qdd, double *tau, long count)
 {
     struct timespec start, stop;
-    clock_gettime(CLOCK_MONOTONIC, &start);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &start);
     for (long k = 0; k < count; ++k)
         robodyn_tau(q + 6 * k, qd + 6 * k, qdd + 6 * k, tau + 6 * k);
-    clock_gettime(CLOCK_MONOTONIC, &stop);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &stop);
     return (stop.tv_sec - start.tv_sec) + 1e-9 * (stop.tv_nsec - start.tv_nsec);
 }
 """
 
 
-REPEATS = 3
+REPEATS = 5
 
 
 def best_of(run) -> float:
-    """The least wall time of REPEATS runs of ``run()`` (the others were disturbed)."""
+    """The least CPU time of REPEATS runs of ``run()`` (the others were disturbed)."""
     times = []
     for _ in range(REPEATS):
-        start = time.perf_counter()
+        start = time.process_time()
         run()
-        times.append(time.perf_counter() - start)
+        times.append(time.process_time() - start)
     return min(times)
 
 
