@@ -9,7 +9,8 @@ time, flattening and sorting every partial product, which dominates the readable
 generic arm. Here the expression is read once into a sparse polynomial over the rationals
 (:class:`sympy.polys.rings.PolyRing`, dictionaries of exponent tuples), multiplied out
 there, and turned back into one ``Add``. Sympy's canonical ``Add``/``Mul`` construction
-makes the result the one ``expand`` gives (the tests compare the two on every exercise).
+makes the result the one ``expand`` gives, structurally (tests/robots/test_expansion.py
+compares the two; the golden solutions of every exercise are unchanged by it).
 
 Anything the polynomial reading does not cover (floats, negative or fractional powers of
 symbols, functions other than of already expanded arguments, ...) is handed to

@@ -1,0 +1,73 @@
+"""The readable path's fast algebra gives sympy's own answers, structure and all.
+
+expand_polynomial against sympy.expand, _factor_terms against sympy.factor_terms and
+_evident_factorization against sympy.factor (compared by srepr: the same tree, not merely
+equal values), on the kinds of expressions the dynamics produce and on those it hands back.
+"""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+from robodyn.solvers.robots.expansion import expand_polynomial
+from robodyn.solvers.robots.simplify import _evident_factorization, _factor_terms
+
+a, b, x, y = sp.symbols("a b x y", positive=True)
+t1, t2, t3 = sp.symbols("theta1 theta2 theta3", real=True)
+c1, s2, c23 = sp.cos(t1), sp.sin(t2), sp.cos(t2 + t3)
+r3 = sp.sqrt(3)
+
+EXPRESSIONS = [
+    (a + b * s2) ** 2 * (x - c1) + sp.Rational(3, 4) * y,
+    (r3 * a / 2 - b / 2) * (r3 * x + y) * c23,                      # sqrt(3)² must become 3
+    sp.sin(2 * (t2 + t3)) * (a + b) - x * sp.cos(2 * (t1 - t2)),    # function arguments expanded
+    (a * c1 + b) * (a * c1 - b) + c1 ** 2 * (x + 1) ** 3,
+    -(a - b) * (x + y) / 3 + 2,
+    a * x + b * y,                                                   # already expanded
+    sp.Integer(5), a, -a,
+    (a + 0.5 * b) * x,                                               # a float: sympy expands
+    (a + b) / (x + 1),                                               # not a polynomial
+    sp.sqrt(a + b) * (x + y),
+]
+
+
+@pytest.mark.parametrize("expr", EXPRESSIONS, ids=range(len(EXPRESSIONS)))
+def test_expand_polynomial_is_sympy_expand_structurally(expr):
+    assert sp.srepr(expand_polynomial(expr)) == sp.srepr(sp.expand(expr))
+
+
+FACTORED = [
+    a * x * c1 + a * y * c1 - 2 * b * c1 / 3,
+    (a + b) * c23 + x * s2 / 2 + r3 * y * (a + x) / 4,
+    -(2 * a + 2 * b) * s2 / 3 + (x - y) * (a * c1 - b),
+    a ** 2 + 2 * a * b + b ** 2,
+]
+
+
+@pytest.mark.parametrize("expr", FACTORED, ids=range(len(FACTORED)))
+def test_cached_factor_terms_is_sympy_factor_terms_structurally(expr):
+    assert sp.srepr(_factor_terms(expr)) == sp.srepr(sp.factor_terms(expr))
+
+
+POLYNOMIALS = [
+    -a * s2 * c1 - x * s2 * c1 - y * c1 * sp.cos(t2),                   # -(...)*cos(theta1)
+    r3 * a * y / 2 - a * x / 2,                                          # a*(sqrt(3)*y - x)/2
+    2 * a * s2 + 2 * x * s2 + 2 * y * sp.cos(t2),
+    -a * b - a * x - a * y / 2 - r3 * a * s2 / 2,
+    a * x - b * y + x * y,
+    sp.Rational(3, 4) * a * b - sp.Rational(1, 2) * x,
+]
+
+
+@pytest.mark.parametrize("poly", POLYNOMIALS, ids=range(len(POLYNOMIALS)))
+def test_evident_factorization_is_sympy_factor_structurally(poly):
+    evident = _evident_factorization(sp.expand(poly))
+    assert evident is not None
+    assert sp.srepr(evident) == sp.srepr(sp.factor(sp.expand(poly)))
+
+
+def test_evident_factorization_leaves_real_factorizations_to_sympy():
+    # (a + b)(x + y) and a perfect square: no degree-1 generator proves them irreducible.
+    assert _evident_factorization(sp.expand((a + b) * (x + y))) is None
+    assert _evident_factorization(sp.expand((a + b) ** 2)) is None
