@@ -205,7 +205,8 @@ def python_module(model: CSEModel, source: str = "an exercise") -> str:
            "Each function takes arrays of shape (N,) or a batch (B, N) and returns (N,), (N, N)",
            "or (B, N), (B, N, N). NumPy only.", '"""', "", "import math", "", "import numpy", "",
            f"N = {n}", f"PARAMETERS = {names.parameters!r}", f"CHUNK = {CHUNK}",
-           "_NUMBERS = (int, float, numpy.integer, numpy.floating)", "", "",
+           "_NUMBERS = (int, float, numpy.integer, numpy.floating)",
+           "_FLOAT_ERRORS = (ValueError, OverflowError, ZeroDivisionError)", "", "",
            *_PYTHON_PRELUDE]
     params = dict(zip(names.parameters, (f"p{i}" for i in range(1, len(names.parameters) + 1))))
     idents = ", ".join(params.values())
@@ -255,8 +256,11 @@ def python_module(model: CSEModel, source: str = "an exercise") -> str:
                 f"    \"\"\"{DOCS[quantity]}\"\"\"",
                 f"    _one = _one_state(({', '.join(inputs)},), ({raw}{',' if len(params) == 1 else ''}))",
                 "    if _one is not None:",
-                f"        return numpy.array(_{quantity}_scalar(*_one{''.join(', ' + name for name in params)}))"
+                "        try:",
+                f"            return numpy.array(_{quantity}_scalar(*_one{''.join(', ' + name for name in params)}))"
                 + ("" if outputs.cols == 1 else f".reshape({n}, {n})"),
+                "        except _FLOAT_ERRORS:",
+                "            pass   # inf or nan in the state: NumPy's arithmetic gives inf and nan",
                 f"    _arrays, _batch = _inputs({', '.join(inputs)})"]
         # Parameters first: a parameter may be named like an internal local (q1, x3).
         for name, ident in params.items():

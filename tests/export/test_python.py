@@ -93,6 +93,9 @@ def test_generated_python_single_state_plain_float_path_matches_pinocchio_and_th
                                atol=TOLERANCE)
     with pytest.raises(ValueError):
         puma.tau([0.0] * 5, [0.0] * 5, [0.0] * 5)   # a wrong length still raises on either path
+    # math.sin(inf) raises where NumPy gives nan: such a state takes the NumPy path.
+    with np.errstate(invalid="ignore"):
+        assert np.isnan(puma.G([0, math.inf, 0, 0, 0, 0])).any()
 
 
 def test_generated_python_single_state_with_free_parameters_scalar_and_array(tmp_path, exercise_model, import_module):
