@@ -122,13 +122,29 @@ def _as_expr(poly, generators: list[sp.Expr]) -> sp.Expr:
     """The polynomial as sympy's canonical sum of products, built directly: each product's
     factors in ``Mul``'s own order (coefficient first, then by ``_args_sortkey``), the sum's
     terms in ``Add``'s (constant first). ``PolyElement.as_expr`` would flatten and sort
-    every product again. With a constant generator (sqrt(3)², which is 3) sympy decides."""
-    if any(g.is_number for g in generators):
-        return poly.as_expr()
+    every product again. One square root of an integer among the generators (sqrt(3) of a
+    30° twist) is folded as sympy folds it, sqrt(3)² = 3; other constants go to sympy."""
+    constants = [k for k, g in enumerate(generators) if g.is_number]
+    root = None
+    if constants:
+        g = generators[constants[0]]
+        if len(constants) > 1 or not (g.is_Pow and g.base.is_Integer and g.base > 0
+                                      and g.exp == sp.S.Half):
+            return poly.as_expr()
+        root = constants[0]
     powers: dict[tuple[int, int], sp.Expr] = {}
-    constant, terms = None, []
+    collected: dict[tuple, sp.Expr] = {}   # the factors' exponents -> rational coefficient
     for monomial, coefficient in poly.items():
         number = sp.Rational(int(coefficient.numerator), int(coefficient.denominator))
+        if root is not None and monomial[root] > 1:
+            exponent = monomial[root]
+            number *= generators[root].base ** (exponent // 2)
+            monomial = monomial[:root] + (exponent % 2,) + monomial[root + 1:]
+        collected[monomial] = collected.get(monomial, 0) + number
+    constant, terms = None, []
+    for monomial, number in collected.items():
+        if number == 0:
+            continue
         factors = []
         for k, exponent in enumerate(monomial):
             if exponent:

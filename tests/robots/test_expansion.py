@@ -21,6 +21,8 @@ r3 = sp.sqrt(3)
 EXPRESSIONS = [
     (a + b * s2) ** 2 * (x - c1) + sp.Rational(3, 4) * y,
     (r3 * a / 2 - b / 2) * (r3 * x + y) * c23,                      # sqrt(3)² must become 3
+    (r3 * a + 1) ** 3 + (r3 * x - y) * (r3 * x + y) - 3 * x ** 2,    # sqrt(3)³, terms that cancel
+    (sp.sqrt(2) * a + r3) * (sp.sqrt(2) + r3 * b),                   # two roots: sympy folds them
     sp.sin(2 * (t2 + t3)) * (a + b) - x * sp.cos(2 * (t1 - t2)),    # function arguments expanded
     (a * c1 + b) * (a * c1 - b) + c1 ** 2 * (x + 1) ** 3,
     -(a - b) * (x + y) / 3 + 2,
