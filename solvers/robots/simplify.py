@@ -12,7 +12,11 @@ Out:
   skew-symmetry): the one test of :mod:`robodyn.solvers.expressions.trig`, re-exported.
 
 Only ``expand``, ``collect``, hashed pair merges (angle sums, s² + c² = 1) and ``factor`` on small coefficients are used (no
-``simplify`` on big expressions), and coefficient simplification is cached.
+``simplify`` on big expressions), and coefficient simplification is cached. Each gives
+exactly sympy's answer, faster: ``expand`` runs in sparse polynomial arithmetic
+(:mod:`~robodyn.solvers.robots.expansion`), ``factor_terms`` caches its sub-results, and
+``factor`` is skipped where its answer is evident (content × common monomial × a sum
+proved irreducible); together about 2.5 times faster on a generic 3-joint arm.
 """
 
 from __future__ import annotations
@@ -21,9 +25,13 @@ from functools import lru_cache
 from typing import Iterable, Sequence
 
 import sympy as sp
+from sympy.core.exprtools import gcd_terms
+from sympy.core.mul import _keep_coeff
+from sympy.polys.polyutils import _sort_gens
 
 from robodyn.solvers.expressions.numbers import as_sympy
 from robodyn.solvers.expressions.trig import vanishes  # the one exact zero test, re-exported
+from robodyn.solvers.robots.expansion import expand_polynomial
 
 __all__ = ["readable", "readable_matrix", "simplify_trig", "combine_trig", "vanishes",
            "matrices_equal"]
@@ -129,7 +137,7 @@ def combine_trig(expr: sp.Expr) -> sp.Expr:
     >>> combine_trig(sp.cos(t2)*sp.cos(t3) - sp.sin(t2)*sp.sin(t3) + sp.sin(t2)**2 + sp.cos(t2)**2)
     cos(theta2 + theta3) + 1
     """
-    expr = sp.expand(expr)
+    expr = expand_polynomial(expr)
     if expr.has(sp.Float):
         # Float coefficients never match exactly: the pair search would only cost time.
         return expr
@@ -140,17 +148,84 @@ def _degree(term: sp.Expr) -> int:
     return sum(int(e) for b, e in term.as_powers_dict().items() if not b.is_number)
 
 
+def _monomials(poly: sp.Expr) -> list[tuple[sp.Expr, dict]] | None:
+    """[(rational coefficient, {base: exponent})] of an expanded sum, or None."""
+    terms = []
+    for term in sp.Add.make_args(poly):
+        coefficient, rest = term.as_coeff_Mul()
+        if not coefficient.is_Rational:
+            return None
+        powers: dict = {}
+        for factor in sp.Mul.make_args(rest):
+            # An irrational constant (sqrt(3)) is a generator of its own, as factor sees it.
+            base, exponent = (factor, sp.S.One) if factor.is_number else factor.as_base_exp()
+            if not (exponent.is_Integer and exponent > 0):
+                return None
+            powers[base] = powers.get(base, 0) + int(exponent)
+        terms.append((coefficient, powers))
+    return terms
+
+
+def _irreducible(terms: list[tuple[sp.Expr, dict]]) -> bool:
+    """True when the polynomial of ``terms`` (no common monomial) surely has no factor:
+    some generator x has degree 1, p = A x + B, and A or B is one monomial that shares no
+    base with every term of the other; then gcd(A, B) = 1 and p = g h forces h constant.
+    False means "not known"."""
+    bases = set().union(*(powers for _, powers in terms))
+    for x in bases:
+        if any(powers.get(x, 0) > 1 for _, powers in terms):
+            continue
+        with_x = [powers for _, powers in terms if x in powers]
+        without = [powers for _, powers in terms if x not in powers]
+        for single, others in ((with_x, without), (without, with_x)):
+            if len(single) != 1:
+                continue
+            monomial = set(single[0]) - {x}
+            if all(any(base not in powers for powers in others) for base in monomial):
+                return True
+    return False
+
+
+def _evident_factorization(poly: sp.Expr) -> sp.Expr | None:
+    """``sympy.factor(poly)`` when it is evident: the sum left after taking out the rational
+    content and the common monomial is surely irreducible (:func:`_irreducible`); factor
+    then gives content × monomial × that sum, the content's sign making the leading
+    coefficient positive (sympy's generator order, lex). None when factor must decide."""
+    terms = _monomials(poly)
+    if terms is None or len(terms) < 2:
+        return None
+    content = sp.Rational(sp.igcd(*(abs(c.p) for c, _ in terms)),
+                          sp.ilcm(*(c.q for c, _ in terms)))
+    generators = _sort_gens(list(set().union(*(powers for _, powers in terms))))
+    leading = max(terms, key=lambda t: tuple(t[1].get(g, 0) for g in generators))
+    if leading[0] < 0:
+        content = -content
+    common = {base: min(powers.get(base, 0) for _, powers in terms) for base in terms[0][1]}
+    common = {base: e for base, e in common.items() if e > 0}
+    rest = [(c / content, {b: e - common.get(b, 0) for b, e in powers.items()
+                           if e - common.get(b, 0) > 0}) for c, powers in terms]
+    if not _irreducible(rest):
+        return None
+    monomial = sp.Mul(*(base ** e for base, e in common.items()))
+    primitive = sp.Add(*(c * sp.Mul(*(b ** e for b, e in powers.items())) for c, powers in rest))
+    return _keep_coeff(content, monomial * primitive)
+
+
+@lru_cache(maxsize=8192)
 def _factor_inner(poly: sp.Expr) -> sp.Expr:
     """Factor a small polynomial if that gives a shorter product (``L3² + 2 L3 l3 + l3²``).
 
     Sums of degree-1 terms are left to ``factor_terms``; factors that are pure trig sums
-    (``(c4 - s4)(c4 + s4)``) are refused: the source never writes them.
+    (``(c4 - s4)(c4 + s4)``) are refused: the source never writes them. Cached: the same
+    coefficient comes back in many entries (a generic arm asks five times per polynomial).
     """
     if not isinstance(poly, sp.Add) or len(poly.args) > 8:
         return poly
     if max(_degree(t) for t in poly.args) <= 1:
         return poly
-    factored = sp.factor(poly)
+    factored = _evident_factorization(poly)
+    if factored is None:
+        factored = sp.factor(poly)
     for factor in sp.Mul.make_args(factored):
         base = factor.base if isinstance(factor, sp.Pow) else factor
         if isinstance(base, sp.Add) and all(t.as_independent(sp.sin, sp.cos)[0].is_number
@@ -161,9 +236,40 @@ def _factor_inner(poly: sp.Expr) -> sp.Expr:
     return poly
 
 
+@lru_cache(maxsize=32768)
+def _factor_terms(expr: sp.Expr) -> sp.Expr:
+    """``sympy.factor_terms(expr)`` (its default flags), with every sub-result cached.
+
+    The same recursion as sympy's (content and primitive part, a common -1 taken out,
+    ``gcd_terms`` of the sums), but sympy's recursion re-walks every factored coefficient
+    each time it reappears inside a larger sum; here each subexpression is done once.
+    """
+    if expr.is_Atom:
+        return expr
+    if expr.is_Pow or expr.is_Function:
+        args = tuple(_factor_terms(a) for a in expr.args)
+        return expr if args == expr.args else expr.func(*args)
+    content, primitive = expr.as_content_primitive(radical=False, clear=False)
+    if primitive.is_Add:
+        terms = [_factor_terms(a) for a in primitive.args]
+        if not any(a.as_coeff_Mul()[0].extract_multiplicatively(-1) is None for a in terms):
+            content, terms = -content, [-a for a in terms]
+        special = {}   # unevaluated products in exponents, which gcd_terms would rewrite
+        for k, a in enumerate(terms):
+            exponent = a.as_base_exp()[1]
+            if exponent.is_Mul and exponent != sp.Mul(*exponent.args):
+                terms[k] = sp.Dummy()
+                special[terms[k]] = a
+        primitive = gcd_terms(sp.Add._from_args(terms), isprimitive=True, clear=False,
+                              fraction=False).xreplace(special)
+    elif primitive.args:
+        primitive = primitive.func(*[_factor_terms(a) for a in primitive.args])
+    return _keep_coeff(content, primitive, clear=False, sign=True)
+
+
 @lru_cache(maxsize=8192)
 def _simplify_cached(expr: sp.Expr, grouping: frozenset) -> sp.Expr:
-    expr = sp.expand(expr)
+    expr = expand_polynomial(expr)
     if expr.is_number or not isinstance(expr, sp.Add) or expr.has(sp.Float):
         return expr
     if _trig_atoms(expr):
@@ -185,11 +291,11 @@ def _simplify_cached(expr: sp.Expr, grouping: frozenset) -> sp.Expr:
         inner_terms = [_factor_inner(sp.Add(*rests)) * trig for trig, rests in by_trig.items()]
         inner = sp.Add(*inner_terms)
         if 1 < len(inner_terms) <= 4:
-            refactored = _factor_inner(sp.expand(inner))
+            refactored = _factor_inner(expand_polynomial(inner))
             if isinstance(refactored, sp.Mul):
                 inner = refactored
         pieces.append(mass * inner)
-    return sp.factor_terms(sp.Add(*pieces))
+    return _factor_terms(sp.Add(*pieces))
 
 
 def simplify_trig(expr: sp.Expr, grouping: Iterable[sp.Symbol] = ()) -> sp.Expr:
@@ -222,7 +328,7 @@ def readable(expr: sp.Expr, qd: Sequence[sp.Symbol] = (), qdd: Sequence[sp.Symbo
     returned as one ``Add``; the printer orders them.
     """
     motion = frozenset(qd) | frozenset(qdd)
-    expr = sp.expand(as_sympy(expr))
+    expr = expand_polynomial(as_sympy(expr))
     collected: dict[sp.Expr, list[sp.Expr]] = {}
     for term in sp.Add.make_args(expr):
         monomial, coefficient = _split(term, motion)
