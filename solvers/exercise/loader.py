@@ -29,10 +29,11 @@ from robodyn.solvers.exercise.load_body import body_problem
 from robodyn.solvers.exercise.load_robot import robot_problem
 from robodyn.solvers.exercise.yaml_source import read_yaml
 from robodyn.solvers.time_limit import stage
+from robodyn.solvers.variants.spec import VARIANT_KEYS, read_variants
 
 __all__ = ["load_exercise", "is_exercise_file", "exercise_files", "SymbolRoles"]
 
-_TOP_KEYS = ("id", "number", "title", "statement", "kind") + GRADING_KEYS
+_TOP_KEYS = ("id", "number", "title", "statement", "kind") + GRADING_KEYS + VARIANT_KEYS
 _KIND_KEYS = {
     "concept": ("answer", "keywords"),
     "body": ("body", "frames", "want", "values", "units"),
@@ -119,7 +120,7 @@ def _build(r: FieldReader, roles: SymbolRoles, path: Path,
         problem = robot_problem(r, roles, _want(r, m.ROBOT_WANTS))
     return m.Exercise(id=exercise_id, number=number, title=title, statement=statement, kind=kind,
                       problem=problem, source=path, points=grading.points, symbols=symbols or {},
-                      grading=grading)
+                      grading=grading, variants=read_variants(r, problem))
 
 
 def _text(r: FieldReader, path: tuple) -> m.Text:

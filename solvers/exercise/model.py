@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
-from typing import Literal, Mapping, Union
+from typing import Any, Literal, Mapping, Union
 
 import sympy as sp
 
@@ -302,6 +302,7 @@ class Exercise:
     points: Mapping[str, float] = field(default_factory=dict)
     symbols: Mapping[str, sp.Symbol] = field(default_factory=dict)   # every name in the file
     grading: Grading = field(default_factory=Grading)
+    variants: Any = None   # a solvers.variants.spec.VariantSpec: what varies per student (docs/variants.md)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
