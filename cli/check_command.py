@@ -49,6 +49,7 @@ def register(app: typer.Typer) -> None:
         format: Annotated[CheckFormat, typer.Option("--format", "-f", help="table: a table on the terminal; json: the JSON contract.")] = CheckFormat.table,
         jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", min=1, help="Processes checking files at once (default: the number of CPUs).")] = None,
         lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the feedback.")] = Language.es,
+        variants: Annotated[Optional[Path], typer.Option("--variants", help="The variants.json of robodyn sheets: each student is graded against their own numbers, and an answer that fits another student's numbers is reported (docs/variants.md).")] = None,
         timeout: Timeout = DEFAULT_TIMEOUT,
         no_cache: NoCache = False,
     ) -> None:
@@ -73,20 +74,33 @@ def register(app: typer.Typer) -> None:
             if not files:
                 raise ExerciseError(None, "no answer files found in " + ", ".join(map(str, answers)),
                                     hint="answer files are .yaml with 'student:' or .csv")
-            inputs = [*files, *key_files(key)]
+            inputs = [*files, *key_files(key), *([variants] if variants else [])]
             formats = _feedback_formats(feedback_format, FEEDBACK_FORMATS)
             check_outputs(gradebook, feedback, inputs, feedback_suffixes=[f".{f}" for f in formats],
                           class_report=class_report)
-            keys = load_keys(key, cache=not no_cache)
+            student_keys = None
+            if variants is not None:
+                from robodyn.solvers.checking.variant_keys import load_variant_keys
+                with stage("building each student's key"):
+                    loaded = load_variant_keys(key, variants, cache=not no_cache)
+                keys, student_keys = loaded.keys, loaded.students
+            else:
+                keys = load_keys(key, cache=not no_cache)
             if not keys:
                 raise ExerciseError(None, "no exercise files found in " + ", ".join(map(str, key)),
                                     hint="--key takes exercise .yaml files or folders of them")
             with _progress() as advance:
                 report = check_batch(files, keys, jobs=jobs, progress=advance,
-                                     settings=Settings(latex_answers=feedback is not None))
+                                     settings=Settings(latex_answers=feedback is not None),
+                                     student_keys=student_keys)
+            copies = None
+            if student_keys is not None:
+                from robodyn.solvers.checking.copy_detection import detect_copies
+                with stage("looking for answers that fit another student's numbers"):
+                    report, copies = detect_copies(report, student_keys)
             with stage("writing the outputs"):
                 if gradebook is not None:
-                    write_gradebook(gradebook, report, protect=inputs)
+                    write_gradebook(gradebook, report, protect=inputs, copies=copies)
                 if feedback is not None:
                     with _progress("feedback PDF") as advance:
                         write_feedback(feedback, report, lang.value, protect=inputs, formats=formats,
@@ -100,6 +114,9 @@ def register(app: typer.Typer) -> None:
             _print_table(report, lang.value)
             for error in report.errors:
                 typer.echo(f"error: {printable(str(error))}", err=True)
+        if copies is not None:
+            from robodyn.templates.copy_summary import copy_summary
+            typer.echo(printable(copy_summary(copies, lang.value)), err=True)
         if report.errors:   # something could not be used: said above, the rest is graded
             raise typer.Exit(1)
 

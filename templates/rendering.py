@@ -29,6 +29,7 @@ from robodyn.templates import figures
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
 from robodyn.templates.inline import html_text, latex_to_unicode, md_text, one_line, plain_text, tex_text
+from robodyn.templates.statement_values import statement_with_values
 from robodyn.templates.units_text import unit_unicode
 
 __all__ = ["FORMATS", "render_solution", "render_document", "write_atomic"]
@@ -183,7 +184,8 @@ def _exercise_context(solution, fmt: str, lang: str, *, with_solutions: bool,
         "heading": _untrusted(heading, fmt),
         "plain_heading": heading,
         "anchor": "ex-" + "".join(ch if ch.isalnum() else "-" for ch in str(exercise.id)),
-        "statement": _statement(exercise.statement.get(lang), fmt),
+        "statement": _statement(statement_with_values(exercise.statement.get(lang),
+                                                      getattr(exercise, "variants", None), lang), fmt),
         "solution_heading": _heading(exercise, lang, "solution"),
         "blocks": blocks,
         "figure": figure,

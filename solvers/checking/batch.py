@@ -40,20 +40,23 @@ Outcome = tuple[list[StudentResult], list[FileError]]
 
 _worker_keys: Mapping[str, AnswerKey] = {}
 _worker_settings = Settings()
+# check --variants: student id -> that student's keys (solvers/checking/variant_keys.py)
+_worker_student_keys: Mapping[str, Mapping[str, AnswerKey]] | None = None
 
 
-def _init_worker(keys: Mapping[str, AnswerKey], settings: Settings) -> None:
-    global _worker_keys, _worker_settings
-    _worker_keys, _worker_settings = keys, settings
+def _init_worker(keys: Mapping[str, AnswerKey], settings: Settings, student_keys=None) -> None:
+    global _worker_keys, _worker_settings, _worker_student_keys
+    _worker_keys, _worker_settings, _worker_student_keys = keys, settings, student_keys
 
 
-def _init_process(keys: Mapping[str, AnswerKey], settings: Settings, parent: int) -> None:
+def _init_process(keys: Mapping[str, AnswerKey], settings: Settings, parent: int,
+                  student_keys=None) -> None:
     """A forked worker: forget the limits it inherited (the command's limit is the parent's
     to enforce; a copy here would fire in the worker and come back as a foreign exception)."""
     from robodyn.solvers.time_limit import forget_inherited_limits
     _die_with_parent(parent)
     forget_inherited_limits()
-    _init_worker(keys, settings)
+    _init_worker(keys, settings, student_keys)
 
 
 def _die_with_parent(parent: int) -> None:
@@ -84,7 +87,14 @@ def _run_task(task: Task) -> Outcome:
             students, errors = read_answers(task)
         results = []
         for student in students:
-            result, item_errors = check_student(student, _worker_keys, _worker_settings, started)
+            keys = _worker_keys
+            if _worker_student_keys is not None:
+                keys = _worker_student_keys.get(student.id)
+                if keys is None:   # an error for this student only
+                    errors.append(FileError(student.source, None, f"student {student.id!r} is not in "
+                                                                  "the variants file: not graded"))
+                    continue
+            result, item_errors = check_student(student, keys, _worker_settings, started)
             results.append(result)
             errors += item_errors
         return results, errors
@@ -102,7 +112,7 @@ def _pool_round(tasks: Sequence[Task], indices: Sequence[int], outcomes: list, j
                 advance: Callable[[], None]) -> list[int]:
     """Grade ``indices`` in one pool; returns those lost because a worker died."""
     pool = ProcessPoolExecutor(max_workers=min(jobs, len(indices)), initializer=_init_process,
-                               initargs=(dict(keys), settings, os.getpid()))
+                               initargs=(dict(keys), settings, os.getpid(), _worker_student_keys))
     lost: list[int] = []
     finished = False
     try:
@@ -164,8 +174,12 @@ def _first_file_wins(outcomes: Iterable[Outcome]) -> tuple[list[StudentResult], 
 
 def check_batch(paths: Iterable[str | Path], keys: Mapping[str, AnswerKey], *, jobs: int | None = None,
                 settings: Settings = Settings(),
-                progress: Callable[[int, int], None] | None = None) -> CheckReport:
+                progress: Callable[[int, int], None] | None = None,
+                student_keys: Mapping[str, Mapping[str, AnswerKey]] | None = None) -> CheckReport:
     """Grade answer files (or folders of them) against ``keys``, ``jobs`` processes at once.
+
+    ``student_keys`` (``check --variants``): each student graded against their own keys; a
+    student without an entry is an error for that student only.
 
     Results keep the order of the files; ``progress(done, total)`` is called as tasks finish.
     """
@@ -183,6 +197,7 @@ def check_batch(paths: Iterable[str | Path], keys: Mapping[str, AnswerKey], *, j
     cpus = os.cpu_count() or 1
     jobs = max(1, min(jobs or cpus, cpus))   # more processes than CPUs only cost memory
     done = 0
+    _init_worker(keys, settings, student_keys)   # the pool's workers get the same
 
     def advance() -> None:
         nonlocal done
@@ -191,7 +206,6 @@ def check_batch(paths: Iterable[str | Path], keys: Mapping[str, AnswerKey], *, j
             progress(done, len(tasks))
 
     if jobs == 1 or len(tasks) < 2:
-        _init_worker(keys, settings)
         outcomes = []
         for task in tasks:
             with stage(f"grading {_source(task)}"):

@@ -48,18 +48,28 @@ def neutralised(cell: Any) -> Any:
     return cell
 
 
-def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[Path] = ()) -> None:
+def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[Path] = (),
+                    copies: Iterable | None = None) -> None:
     """One row per graded item, UTF-8 CSV with a header, written atomically (never over
     one of ``protect``, the input files, nor over a device, FIFO or folder). A student
     none of whose answers could be used still has a row (no exercise, no item, ``invalid``,
-    0 of 0): the gradebook lists everyone with a readable id."""
+    0 of 0): the gradebook lists everyone with a readable id. ``copies`` (``check
+    --variants``, :mod:`.copy_detection`) adds the column ``fits_variant_of``: the students
+    whose numbers a wrong answer fits."""
     check_outputs(Path(path), None, protect)
     buffer = io.StringIO(newline="")
     writer = csv.writer(buffer)
-    writer.writerow(GRADEBOOK_COLUMNS)
+    fits: dict | None = None
+    if copies is not None:
+        fits = {}
+        for found in copies:
+            fits.setdefault((found.student, found.exercise, found.item), []).append(found.other)
+    writer.writerow(GRADEBOOK_COLUMNS + (("fits_variant_of",) if fits is not None else ()))
     for student in report.students:
         rows = [(item.exercise, item.item, item.verdict, score_number(item.score),
-                 score_number(item.max_score)) for item in student.items] or [("", "", "invalid", 0, 0)]
+                 score_number(item.max_score))
+                + ((" ".join(fits.get((student.id, item.exercise, item.item), ())),) if fits is not None else ())
+                for item in student.items] or [("", "", "invalid", 0, 0) + (("",) if fits is not None else ())]
         for row in rows:
             writer.writerow([neutralised(cell) for cell in (student.id, student.name, *row)])
     write_atomic(path, buffer.getvalue(), protect=protect)

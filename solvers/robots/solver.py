@@ -219,3 +219,7 @@ def _numeric(results: dict, values, robot) -> dict:
         return readable(x, qd, qdd)
 
     return {key: put(value) for key, value in results.items()}
+
+
+# shared with the per-student variants (solvers/variants/solution.py): numbers at new values
+numeric_at_values = _numeric

@@ -38,6 +38,7 @@ feedback:
   numeric_value: "expected <<expected>>, written <<got>>"
   not_finite: "the answer is not a finite number (too large, or undefined)"
   failed: "the answer could not be graded: <<message>>"
+  matches_variant: "wrong for your own numbers, but right for those of <<other>> (variants.json): an answer to another student's variant"
   consistent_with: "consistent with your <<answers>>"
   consistent_pair: "<<name>> = <<answer>>"
   consistent_join: ", "
@@ -113,3 +114,7 @@ class_report:
     not_finite: "<<count>> of <<total>> wrote a number that is not finite in <<where>>"
     another: "<<count>> of <<total>> made another mistake in <<where>>"
     other: "<<count>> of <<total>>, in <<where>>: <<text>>"
+copy_summary:
+  none: "variants: no answer fits another student's numbers"
+  some: "variants: <<answers>> answers of <<students>> students are wrong for their own numbers but right for another student's"
+  pair: "  <<student>> answered with the numbers of <<other>>: <<items>>"

@@ -38,6 +38,7 @@ feedback:
   numeric_value: "se esperaba <<expected>>, se escribió <<got>>"
   not_finite: "la respuesta no es un número finito (demasiado grande, o indefinido)"
   failed: "la respuesta no se pudo corregir: <<message>>"
+  matches_variant: "incorrecta con tus datos, pero correcta con los de <<other>> (variants.json): responde a la variante de otro estudiante"
   consistent_with: "coherente con tu <<answers>>"
   consistent_pair: "<<name>> = <<answer>>"
   consistent_join: ", "
@@ -113,3 +114,7 @@ class_report:
     not_finite: "<<count>> de <<total>> escribieron un número no finito en <<where>>"
     another: "<<count>> de <<total>> cometieron otro error en <<where>>"
     other: "<<count>> de <<total>>, en <<where>>: <<text>>"
+copy_summary:
+  none: "variantes: ninguna respuesta corresponde a los datos de otro estudiante"
+  some: "variantes: <<answers>> respuestas de <<students>> estudiantes son incorrectas con sus datos pero correctas con los de otro estudiante"
+  pair: "  <<student>> respondió con los datos de <<other>>: <<items>>"

@@ -1,0 +1,67 @@
+"""A student's solution without solving again: the exercise's symbolic solution, solved once,
+with the numbers recomputed at the student's values.
+
+In: the symbolic :class:`~robodyn.solvers.steps.Solution` of an exercise (its own file, e.g.
+from the solution cache) and the exercise for one student
+(:func:`~robodyn.solvers.variants.apply.apply_variant`). Out: the solution of that student's
+exercise: the same results and symbolic steps, ``numeric`` and the "Numerical values" steps at
+the student's numbers, exactly what solving the student's exercise gives (tests check it).
+The solvers' own numeric functions do the work: a body's :func:`numeric_results` (with the
+mass integral read from its step), a robot's :func:`at_state` / values substitution and
+:func:`robot_in_units`. A solution in CSE form, a composite body or a point mass is solved
+again instead (``solve``: always right, only slower).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from robodyn.solvers.exercise.model import BodyProblem, Exercise, RobotProblem
+from robodyn.solvers.steps import Solution
+
+__all__ = ["variant_solution"]
+
+
+def variant_solution(symbolic: Solution, exercise: Exercise) -> Solution:
+    """``exercise`` (a student's) solved by reusing ``symbolic`` (the same exercise's)."""
+    problem = exercise.problem
+    if isinstance(problem, BodyProblem) and problem.body.shape not in ("composite", "point"):
+        return _body(symbolic, exercise)
+    if isinstance(problem, RobotProblem) and not any(s.key.startswith("fast.") for s in symbolic.steps):
+        return _robot(symbolic, exercise)
+    from robodyn.solvers.solve import solve
+    return solve(exercise)
+
+
+def _body(symbolic: Solution, exercise: Exercise) -> Solution:
+    from robodyn.solvers.bodies.solver import numeric_results, numeric_steps
+    problem = exercise.problem
+    mass_step = next(s for s in symbolic.steps if s.key == "body.mass.integral")
+    mass_integral = mass_step.forms[-1]
+    mass_symbolic = problem.body.mass if problem.body.mass is not None else mass_integral
+    results = dict(symbolic.results)
+    numeric = numeric_results(problem, results, mass_integral, mass_symbolic)
+    steps = [s for s in symbolic.steps if not _numeric_step(s.key, "body")]
+    steps += numeric_steps(problem, numeric)
+    return replace(symbolic, exercise=exercise, steps=tuple(steps), numeric=numeric)
+
+
+def _robot(symbolic: Solution, exercise: Exercise) -> Solution:
+    from robodyn.solvers.numeric_units import robot_in_units, robot_numeric_steps
+    from robodyn.solvers.robots.numbers import at_state, state_mapping, state_steps
+    problem = exercise.problem
+    results = dict(symbolic.results)
+    steps = [s for s in symbolic.steps if not _numeric_step(s.key, "robot")]
+    if problem.state is not None:
+        numeric = at_state(results, state_mapping(problem.robot, problem.values, problem.state))
+        steps += state_steps(problem.robot, problem.state, numeric)
+    else:
+        from robodyn.solvers.robots.solver import numeric_at_values
+        numeric = numeric_at_values(results, problem.values, problem.robot) if problem.values else {}
+    numeric = robot_in_units(exercise, numeric)
+    steps = robot_numeric_steps(exercise, tuple(steps), numeric)
+    return replace(symbolic, exercise=exercise, steps=tuple(steps), numeric=numeric)
+
+
+def _numeric_step(key: str, kind: str) -> bool:
+    return key == f"section.{kind}.numeric" or key.startswith(f"{kind}.numeric.")
