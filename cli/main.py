@@ -92,10 +92,12 @@ def validate(
 
 
 from . import check_command, export_command, render_command  # noqa: E402  (needs the app above)
+from . import sheets_command  # noqa: E402
 
 render_command.register(app)
 check_command.register(app)
 export_command.register(app)
+sheets_command.register(app)
 
 
 def _exit_on_termination(signum, frame) -> None:  # noqa: ARG001 - signal handler signature

@@ -1,0 +1,216 @@
+r"""A class's variants -> files: each student's problem sheet, the teacher's key, variants.json.
+
+In: :class:`~robodyn.solvers.variants.class_sheets.ClassVariants`, the output folder, the
+format (``pdf`` | ``html``), the language and the key's form (``solutions``: one section per
+student with the worked solution at their numbers; ``table``: one table of every student's
+numeric answers). Out: ``DIR/<student_id>.<fmt>``, ``DIR/key.<fmt>``, ``DIR/variants.json``,
+each written atomically (never over an input, never outside DIR: the ids are safe file names,
+checked by the roster reader, and checked again here).
+
+PDF: every sheet goes into ONE LaTeX document (each starts on a new page and announces its
+first page in the log, ``ROBODYN-SHEET:<n>:<page>``), typeset once, then split per student
+with poppler's ``pdfseparate``/``pdfunite``: one TeX run for the class instead of one per
+student. The key is a second document. Figures are drawn at each student's numbers; two
+students with the same numbers share the file.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+from typing import Callable, Iterable
+
+from markupsafe import Markup
+
+from robodyn.solvers.errors import OutputError
+from robodyn.solvers.output_files import write_atomic
+from robodyn.solvers.time_limit import stage
+from robodyn.solvers.variants.roster import safe_student_id
+from robodyn.solvers.variants.variants_file import variants_text
+from robodyn.templates import figures
+from robodyn.templates.messages import catalog
+from robodyn.templates.inline import html_text, tex_text
+from robodyn.templates.rendering import _environment, _exercise_context, _html_figure
+
+__all__ = ["write_sheets", "SHEET_FORMATS", "KEY_FORMATS"]
+
+SHEET_FORMATS = ("pdf", "html")
+KEY_FORMATS = ("solutions", "table")
+_PAGE_MARK = re.compile(r"^ROBODYN-SHEET:(\d+):(\d+)", re.M)
+_PAGES = re.compile(r"Output written on .*?\((\d+) pages?", re.S)
+
+
+def _sheets_environment(fmt: str):
+    import jinja2
+    env = _environment("tex" if fmt == "pdf" else "html")
+    folders = [Path(__file__).parent / "sheets", Path(__file__).parent / ("tex" if fmt == "pdf" else "html")]
+    env.loader = jinja2.FileSystemLoader([str(f) for f in folders])
+    return env
+
+
+def write_sheets(out: Path, variants, fmt: str, lang: str, *, key_format: str = "solutions",
+                 protect: Iterable[Path] = (), progress: Callable[[int, int], None] | None = None) -> list[Path]:
+    """Write the class's files into ``out``; returns their paths."""
+    if fmt not in SHEET_FORMATS:
+        raise OutputError(f"unknown format {fmt!r} for sheets ({', '.join(SHEET_FORMATS)})")
+    if key_format not in KEY_FORMATS:
+        raise OutputError(f"unknown key format {key_format!r} ({', '.join(KEY_FORMATS)})")
+    for sheet in variants.sheets:
+        if not safe_student_id(sheet.student.id):
+            raise OutputError(f"student id {sheet.student.id!r} is not a safe file name")
+    protect = {Path(p) for p in protect}
+    out = Path(out)
+    written = [write_atomic(out / "variants.json", variants_text(variants.table), protect=protect)]
+    if fmt == "html":
+        return written + _html(out, variants, lang, key_format, protect, progress)
+    return written + _pdf(out, variants, lang, key_format, protect, progress)
+
+
+def _words(lang: str):
+    return catalog(lang)["sheets"], catalog(lang)["document"]
+
+
+def _table(variants, lang: str, escape) -> dict:
+    """Every student's numeric answers: one row per student, exercise and result."""
+    from robodyn.templates.notation import format_number
+    words, _ = _words(lang)
+    rows = []
+    for sheet in variants.sheets:
+        for solution in sheet.solutions:
+            for key, value in solution.numeric.items():
+                if isinstance(value, dict) or isinstance(value, bool):
+                    continue
+                entries = list(value) if hasattr(value, "shape") else [value]
+                try:
+                    shown = ", ".join(format_number(e, times="×", power="^") for e in entries)
+                except (TypeError, ValueError):
+                    continue
+                rows.append((f"{sheet.student.name} ({sheet.student.id})", str(solution.exercise.id), key, shown))
+    header = (words["student"], words["exercise"], words["item"], words["value"])
+    return {"title": escape(words["table_title"]), "header": [escape(h) for h in header],
+            "rows": [[escape(cell) for cell in row] for row in rows]}
+
+
+def _html(out, variants, lang, key_format, protect, progress) -> list[Path]:
+    words, document = _words(lang)
+    env = _sheets_environment("html")
+    exercise = env.get_template("exercise.html")
+    written, sheets = [], []
+    escape = lambda text: Markup(html_text(text, lambda tex: tex))   # noqa: E731 - plain text, escaped
+    for done, sheet in enumerate(variants.sheets, start=1):
+        fragments = [Markup(exercise.render(_exercise_context(s, "html", lang, with_solutions=False,
+                                                              figure=_html_figure(s, lang))))
+                     for s in sheet.solutions]
+        page = env.get_template("key.html").render(
+            lang=lang, title=f"{words['sheet_title']}", table=None,
+            sheets=[{"student_word": words["student"], "name": sheet.student.name,
+                     "id": sheet.student.id, "exercises": fragments}])
+        written.append(write_atomic(out / f"{sheet.student.id}.html", page, protect=protect))
+        if key_format == "solutions":
+            sheets.append({"student_word": words["student"], "name": sheet.student.name,
+                           "id": sheet.student.id,
+                           "exercises": [Markup(exercise.render(_exercise_context(
+                               s, "html", lang, with_solutions=True, figure=None)))
+                               for s in sheet.solutions]})
+        if progress:
+            progress(done, len(variants.sheets))
+    table = _table(variants, lang, str) if key_format == "table" else None
+    key = env.get_template("key.html").render(lang=lang, title=words["key_title"], sheets=sheets, table=table)
+    written.append(write_atomic(out / "key.html", key, protect=protect))
+    return written
+
+
+def _figure_file(solution, work: Path, made: dict) -> dict | None:
+    """The figure at this solution's numbers, written once per distinct picture."""
+    data = figures.figure_pdf(solution)
+    if data is None:
+        return None
+    name = made.get(data)
+    if name is None:
+        name = f"figure-{len(made) + 1}.pdf"
+        (work / name).write_bytes(data)
+        made[data] = name
+    return {"src": name, "caption": ""}
+
+
+def _tex_document(env, lang, sheets, table=None) -> str:
+    _, document = _words(lang)
+    return env.get_template("sheets.tex").render(babel=document["babel"], sheets=sheets, table=table)
+
+
+def _pdf(out, variants, lang, key_format, protect, progress) -> list[Path]:
+    from robodyn.templates.pdf import compile_pdf
+    words, _ = _words(lang)
+    env = _sheets_environment("pdf")
+    exercise = env.get_template("exercise.tex")
+    total = len(variants.sheets)
+    with tempfile.TemporaryDirectory(prefix="robodyn-sheets-") as folder:
+        work = Path(folder)
+        made: dict[bytes, str] = {}
+        sheets, keys = [], []
+        for index, sheet in enumerate(variants.sheets):
+            student = {"index": index, "student_word": tex_text(words["student"]),
+                       "name": tex_text(sheet.student.name), "id": tex_text(sheet.student.id)}
+            with stage(f"drawing the figures of {sheet.student.id}"):
+                shown = [(s, _figure_file(s, work, made)) for s in sheet.solutions]
+            sheets.append({**student, "title": tex_text(words["sheet_title"]),
+                           "exercises": [exercise.render(_exercise_context(s, "tex", lang, with_solutions=False,
+                                                                           figure=f)) for s, f in shown]})
+            if key_format == "solutions":
+                keys.append({**student, "title": tex_text(words["key_title"]),
+                             "exercises": [exercise.render(_exercise_context(s, "tex", lang, with_solutions=True,
+                                                                             figure=None)) for s in sheet.solutions]})
+            if progress:
+                progress(index + 1, total + 2)
+        source = work / "sheets.tex"
+        source.write_text(_tex_document(env, lang, sheets), encoding="utf-8")
+        with stage("typesetting the sheets"):
+            pdf = compile_pdf(source)
+        written = _split(pdf, source.with_suffix(".log"), variants, out, protect, work)
+        if progress:
+            progress(total + 1, total + 2)
+        key_source = work / "key.tex"
+        table = _table(variants, lang, tex_text) if key_format == "table" else None
+        if table is not None:
+            table = {**table, "header": " & ".join(table["header"]),
+                     "rows": [" & ".join(row) for row in table["rows"]]}
+        key_source.write_text(_tex_document(env, lang, keys, table), encoding="utf-8")
+        with stage("typesetting the key"):
+            key_pdf = compile_pdf(key_source)
+        written.append(write_atomic(out / "key.pdf", key_pdf.read_bytes(), protect=protect))
+        if progress:
+            progress(total + 2, total + 2)
+    return written
+
+
+def _split(pdf: Path, log: Path, variants, out: Path, protect, work: Path) -> list[Path]:
+    """One PDF per student from the class's document, by the page marks in the TeX log."""
+    if not (shutil.which("pdfseparate") and shutil.which("pdfunite")):
+        raise OutputError("splitting the sheets needs poppler's pdfseparate and pdfunite "
+                          "(apt-get install poppler-utils)")
+    text = log.read_text(encoding="latin-1")
+    starts = {int(n): int(page) for n, page in _PAGE_MARK.findall(text)}
+    pages = _PAGES.search(text)
+    count = int(pages.group(1)) if pages else None
+    if count is None or len(starts) != len(variants.sheets):
+        raise OutputError("the sheets' document did not mark every student's first page")
+    pieces = work / "pages"
+    pieces.mkdir()
+    with stage("splitting the sheets"):
+        subprocess.run(["pdfseparate", str(pdf), str(pieces / "p-%d.pdf")], check=True,
+                       capture_output=True, timeout=300)
+        written = []
+        for index, sheet in enumerate(variants.sheets):
+            first = starts[index]
+            last = starts[index + 1] - 1 if index + 1 < len(variants.sheets) else count
+            target = work / f"student-{index}.pdf"
+            parts = [str(pieces / f"p-{page}.pdf") for page in range(first, last + 1)]
+            if len(parts) == 1:
+                shutil.copyfile(parts[0], target)
+            else:
+                subprocess.run(["pdfunite", *parts, str(target)], check=True, capture_output=True, timeout=120)
+            written.append(write_atomic(out / f"{sheet.student.id}.pdf", target.read_bytes(), protect=protect))
+    return written
