@@ -10,8 +10,8 @@ checked by the roster reader, and checked again here).
 PDF: every sheet goes into ONE LaTeX document (each starts on a new page and announces its
 first page in the log, ``ROBODYN-SHEET:<n>:<page>``), typeset once, then split per student
 with poppler's ``pdfseparate``/``pdfunite``: one TeX run for the class instead of one per
-student. The key is a second document. Figures are drawn at each student's numbers; two
-students with the same numbers share the file.
+student. The key is a second document. Figures are drawn at each student's numbers, once per
+distinct set of the numbers a figure depends on (a robot's lengths, a body's sizes).
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ from robodyn.solvers.variants.variants_file import variants_text
 from robodyn.templates import figures
 from robodyn.templates.messages import catalog
 from robodyn.templates.inline import html_text, tex_text
-from robodyn.templates.rendering import _environment, _exercise_context, _html_figure
+from robodyn.templates.rendering import _caption, _environment, _exercise_context, _html_figure
 
 __all__ = ["write_sheets", "SHEET_FORMATS", "KEY_FORMATS"]
 
@@ -123,17 +123,48 @@ def _html(out, variants, lang, key_format, protect, progress) -> list[Path]:
     return written
 
 
-def _figure_file(solution, work: Path, made: dict) -> dict | None:
-    """The figure at this solution's numbers, written once per distinct picture."""
-    data = figures.figure_pdf(solution)
-    if data is None:
+def _figure_inputs(solution) -> set:
+    """The symbols a figure is drawn with (:mod:`.figures`: a robot's T0; a body's shape,
+    centre of mass and frames), or None when that is not known (a composite: every value)."""
+    exercise = solution.exercise
+    problem = exercise.problem
+    exprs: list = []
+    if exercise.kind == "robot":
+        exprs = list(solution.results.get("T0", {}).values())
+    elif getattr(problem, "body", None) is not None and problem.body.shape not in ("composite", "custom"):
+        exprs = [*problem.body.dimensions.values(), solution.results.get("center_of_mass")]
+        for frame in problem.frames:
+            exprs += [frame.R, frame.origin, frame.p_com]
+    else:
         return None
-    name = made.get(data)
-    if name is None:
-        name = f"figure-{len(made) + 1}.pdf"
-        (work / name).write_bytes(data)
-        made[data] = name
-    return {"src": name, "caption": ""}
+    found: set = set()
+    for expr in exprs:
+        found |= getattr(expr, "free_symbols", set())
+    return found
+
+
+def _figure_key(solution) -> tuple:
+    """What the figure depends on: the exercise and the values of the symbols it is drawn with."""
+    values = solution.exercise.problem.values
+    inputs = _figure_inputs(solution)
+    used = sorted((s.name, str(getattr(v, "si", v))) for s, v in values.items() if inputs is None or s in inputs)
+    return (str(solution.exercise.id), tuple(used))
+
+
+def _figure_file(solution, lang: str, work: Path, made: dict) -> dict | None:
+    """The figure at this solution's numbers, drawn once per distinct set of the numbers it
+    depends on (two students with the same lengths share it)."""
+    key = _figure_key(solution)
+    if key not in made:
+        data = figures.figure_pdf(solution)
+        name = None
+        if data is not None:
+            name = f"figure-{len(made) + 1}.pdf"
+            (work / name).write_bytes(data)
+        made[key] = name
+    if made[key] is None:
+        return None
+    return {"src": made[key], "caption": tex_text(_caption(solution, lang))}
 
 
 def _tex_document(env, lang, sheets, table=None) -> str:
@@ -149,13 +180,13 @@ def _pdf(out, variants, lang, key_format, protect, progress) -> list[Path]:
     total = len(variants.sheets)
     with tempfile.TemporaryDirectory(prefix="robodyn-sheets-") as folder:
         work = Path(folder)
-        made: dict[bytes, str] = {}
+        made: dict[tuple, str | None] = {}
         sheets, keys = [], []
         for index, sheet in enumerate(variants.sheets):
             student = {"index": index, "student_word": tex_text(words["student"]),
                        "name": tex_text(sheet.student.name), "id": tex_text(sheet.student.id)}
             with stage(f"drawing the figures of {sheet.student.id}"):
-                shown = [(s, _figure_file(s, work, made)) for s in sheet.solutions]
+                shown = [(s, _figure_file(s, lang, work, made)) for s in sheet.solutions]
             sheets.append({**student, "title": tex_text(words["sheet_title"]),
                            "exercises": [exercise.render(_exercise_context(s, "tex", lang, with_solutions=False,
                                                                            figure=f)) for s, f in shown]})

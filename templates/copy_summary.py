@@ -19,7 +19,8 @@ def copy_summary(copies, lang: str) -> str:
     pairs: dict[tuple[str, str], list[str]] = {}
     for found in copies:
         pairs.setdefault((found.student, found.other), []).append(f"{found.exercise} {found.item}")
-    lines = [fill(words["some"], {"answers": len(copies), "students": len({c.student for c in copies})})]
+    answers = {(c.student, c.exercise, c.item) for c in copies}
+    lines = [fill(words["some"], {"answers": len(answers), "students": len({c.student for c in copies})})]
     lines += [fill(words["pair"], {"student": student, "other": other, "items": ", ".join(items)})
               for (student, other), items in pairs.items()]
     return "\n".join(lines)
