@@ -7,7 +7,7 @@ student of the file, ``{exercise id: AnswerKey}``: the exercises without variant
 key; one with variants gets the key of the student's exercise
 (:func:`~robodyn.solvers.variants.apply.apply_variant`), whose solution reuses the symbolic
 one (:func:`~robodyn.solvers.variants.solution.variant_solution`: the numbers are recomputed,
-nothing is solved again). A student's entry that misses an exercise with variants, or whose
+nothing is solved again; the students are shared out over the processors). A student's entry that misses an exercise with variants, or whose
 parameters are not the exercise's, is an ExerciseError naming the file and the key.
 """
 
@@ -55,19 +55,18 @@ def load_variant_keys(paths: Iterable[str | Path], variants_path: str | Path,
 def student_keys(solved: Mapping[str, tuple[Exercise, Solution]], keys: Mapping[str, AnswerKey],
                  table: Mapping, source: str) -> dict[str, dict[str, AnswerKey]]:
     """``{student: {exercise id: key}}`` for every student of ``table`` (variants.json read)."""
-    from robodyn.solvers.variants.apply import apply_variant
-    from robodyn.solvers.variants.solution import variant_solution
-    found: dict[str, dict[str, AnswerKey]] = {}
-    for student, exercises in table.items():
-        own = dict(keys)
-        for exercise_id, (exercise, solution) in solved.items():
+    from robodyn.solvers.variants.parallel import student_solutions
+    exercises = list(solved.values())
+    tasks, places = [], []
+    for student, drawn_by_exercise in table.items():
+        for index, (exercise, _) in enumerate(exercises):
             spec = exercise.variants
             if spec is None:
                 continue
-            drawn = exercises.get(exercise_id)
-            where = f"{student}.{exercise_id}"
+            drawn = drawn_by_exercise.get(exercise.id)
+            where = f"{student}.{exercise.id}"
             if drawn is None:
-                raise ExerciseError(student, f"no numbers for exercise {exercise_id}", file=source,
+                raise ExerciseError(student, f"no numbers for exercise {exercise.id}", file=source,
                                     hint="write variants.json with robodyn sheets for the same exercises")
             if set(drawn) != set(spec.names):
                 raise ExerciseError(where, f"expected the parameters {', '.join(spec.names)}, got "
@@ -77,7 +76,9 @@ def student_keys(solved: Mapping[str, tuple[Exercise, Solution]], keys: Mapping[
                 if drawn[name].dimension != expected:
                     raise ExerciseError(f"{where}.{name}", f"{drawn[name].text} is not in a unit of the "
                                                            "kind the exercise varies", file=source)
-            variant = apply_variant(exercise, drawn)
-            own[exercise_id] = build_key(variant, variant_solution(solution, variant))
-        found[student] = own
+            tasks.append((index, drawn))
+            places.append((student, exercise.id))
+    found: dict[str, dict[str, AnswerKey]] = {student: dict(keys) for student in table}
+    for (student, exercise_id), key in zip(places, student_solutions(exercises, tasks, keys=True)):
+        found[student][exercise_id] = key
     return found

@@ -3,7 +3,8 @@
 In: exercise files, the roster (:mod:`.roster`) and the seed. Out: :class:`ClassVariants`:
 the table of numbers (``variants.json``'s content, roster order) and, per student, the
 solutions of their exercises (:func:`~.solution.variant_solution`: the symbolic solution
-reused, the numbers recomputed). An exercise without ``variants:`` is the same for everyone.
+reused, the numbers recomputed, over the processors: :mod:`.parallel`). An exercise without
+``variants:`` is the same for everyone.
 """
 
 from __future__ import annotations
@@ -14,12 +15,11 @@ from typing import Callable, Iterable
 
 from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.steps import Solution
-from robodyn.solvers.variants.apply import apply_variant
 from robodyn.solvers.variants.draw import draw_values
+from robodyn.solvers.variants.parallel import student_solutions
 from robodyn.solvers.variants.physical import base_subs
 from robodyn.solvers.variants.quantities import Choice
 from robodyn.solvers.variants.roster import Student
-from robodyn.solvers.variants.solution import variant_solution
 
 __all__ = ["ClassVariants", "StudentSheet", "class_variants"]
 
@@ -52,19 +52,18 @@ def class_variants(paths: Iterable[str | Path], roster: list[Student], seed: str
     if not solved:
         raise ExerciseError(None, "no exercise files found", hint="give exercise .yaml files or folders")
     table: dict[str, dict[str, dict[str, Choice]]] = {}
-    sheets = []
-    for done, student in enumerate(roster, start=1):
+    tasks, places = [], []
+    for student in roster:
         table[student.id] = {}
-        solutions = []
-        for exercise, solution in solved:
-            if exercise.variants is None:
-                solutions.append(solution)
-                continue
-            drawn = draw_values(exercise.variants, seed, exercise.id, student.id,
-                                exercise.symbols, base_subs(exercise.problem))
-            table[student.id][exercise.id] = drawn
-            solutions.append(variant_solution(solution, apply_variant(exercise, drawn)))
-        sheets.append(StudentSheet(student, tuple(solutions)))
-        if progress:
-            progress(done, len(roster))
-    return ClassVariants(table, tuple(sheets))
+        for index, (exercise, _) in enumerate(solved):
+            if exercise.variants is not None:
+                drawn = draw_values(exercise.variants, seed, exercise.id, student.id,
+                                    exercise.symbols, base_subs(exercise.problem))
+                table[student.id][exercise.id] = drawn
+                tasks.append((index, drawn))
+                places.append((student.id, index))
+    solutions = dict(zip(places, student_solutions(solved, tasks, progress=progress)))
+    sheets = tuple(StudentSheet(student, tuple(solutions.get((student.id, index), solution)
+                                               for index, (_, solution) in enumerate(solved)))
+                   for student in roster)
+    return ClassVariants(table, sheets)

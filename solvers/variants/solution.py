@@ -10,6 +10,9 @@ The solvers' own numeric functions do the work: a body's :func:`numeric_results`
 mass integral read from its step), a robot's :func:`at_state` / values substitution and
 :func:`robot_in_units`. A solution in CSE form, a composite body or a point mass is solved
 again instead (``solve``: always right, only slower).
+
+:func:`variant_numbers` is the costly part alone (small, picklable: what a worker process
+sends back, :mod:`.parallel`); :func:`with_numbers` puts it into the symbolic solution.
 """
 
 from __future__ import annotations
@@ -17,13 +20,21 @@ from __future__ import annotations
 from dataclasses import replace
 
 from robodyn.solvers.exercise.model import BodyProblem, Exercise, RobotProblem
-from robodyn.solvers.steps import Solution
+from robodyn.solvers.steps import Solution, Step
 
-__all__ = ["variant_solution"]
+__all__ = ["variant_solution", "variant_numbers", "with_numbers"]
+
+Numbers = tuple[dict, tuple[Step, ...]] | Solution
 
 
 def variant_solution(symbolic: Solution, exercise: Exercise) -> Solution:
     """``exercise`` (a student's) solved by reusing ``symbolic`` (the same exercise's)."""
+    return with_numbers(symbolic, exercise, variant_numbers(symbolic, exercise))
+
+
+def variant_numbers(symbolic: Solution, exercise: Exercise) -> Numbers:
+    """(``numeric``, the numeric steps) of the student's exercise; or its whole solution
+    when the symbolic one cannot be reused."""
     problem = exercise.problem
     if isinstance(problem, BodyProblem) and problem.body.shape not in ("composite", "point"):
         return _body(symbolic, exercise)
@@ -33,34 +44,39 @@ def variant_solution(symbolic: Solution, exercise: Exercise) -> Solution:
     return solve(exercise)
 
 
-def _body(symbolic: Solution, exercise: Exercise) -> Solution:
+def with_numbers(symbolic: Solution, exercise: Exercise, numbers: Numbers) -> Solution:
+    if isinstance(numbers, Solution):
+        return numbers
+    numeric, numeric_steps = numbers
+    kind = "body" if isinstance(exercise.problem, BodyProblem) else "robot"
+    steps = tuple(s for s in symbolic.steps if not _numeric_step(s.key, kind)) + tuple(numeric_steps)
+    return replace(symbolic, exercise=exercise, steps=steps, numeric=numeric)
+
+
+def _body(symbolic: Solution, exercise: Exercise):
     from robodyn.solvers.bodies.solver import numeric_results, numeric_steps
     problem = exercise.problem
     mass_step = next(s for s in symbolic.steps if s.key == "body.mass.integral")
     mass_integral = mass_step.forms[-1]
     mass_symbolic = problem.body.mass if problem.body.mass is not None else mass_integral
-    results = dict(symbolic.results)
-    numeric = numeric_results(problem, results, mass_integral, mass_symbolic)
-    steps = [s for s in symbolic.steps if not _numeric_step(s.key, "body")]
-    steps += numeric_steps(problem, numeric)
-    return replace(symbolic, exercise=exercise, steps=tuple(steps), numeric=numeric)
+    numeric = numeric_results(problem, dict(symbolic.results), mass_integral, mass_symbolic)
+    return numeric, tuple(numeric_steps(problem, numeric))
 
 
-def _robot(symbolic: Solution, exercise: Exercise) -> Solution:
+def _robot(symbolic: Solution, exercise: Exercise):
     from robodyn.solvers.numeric_units import robot_in_units, robot_numeric_steps
     from robodyn.solvers.robots.numbers import at_state, state_mapping, state_steps
     problem = exercise.problem
     results = dict(symbolic.results)
-    steps = [s for s in symbolic.steps if not _numeric_step(s.key, "robot")]
+    steps: list[Step] = []
     if problem.state is not None:
         numeric = at_state(results, state_mapping(problem.robot, problem.values, problem.state))
-        steps += state_steps(problem.robot, problem.state, numeric)
+        steps = state_steps(problem.robot, problem.state, numeric)
     else:
         from robodyn.solvers.robots.solver import numeric_at_values
         numeric = numeric_at_values(results, problem.values, problem.robot) if problem.values else {}
     numeric = robot_in_units(exercise, numeric)
-    steps = robot_numeric_steps(exercise, tuple(steps), numeric)
-    return replace(symbolic, exercise=exercise, steps=tuple(steps), numeric=numeric)
+    return numeric, robot_numeric_steps(exercise, tuple(steps), numeric)
 
 
 def _numeric_step(key: str, kind: str) -> bool:
