@@ -32,7 +32,7 @@ from robodyn.solvers.variants.roster import safe_student_id
 from robodyn.solvers.variants.variants_file import variants_text
 from robodyn.templates import figures
 from robodyn.templates.messages import catalog
-from robodyn.templates.inline import html_text, tex_text
+from robodyn.templates.inline import tex_text
 from robodyn.templates.rendering import _caption, _environment, _exercise_context, _html_figure
 
 __all__ = ["write_sheets", "SHEET_FORMATS", "KEY_FORMATS"]
@@ -99,7 +99,6 @@ def _html(out, variants, lang, key_format, protect, progress) -> list[Path]:
     env = _sheets_environment("html")
     exercise = env.get_template("exercise.html")
     written, sheets = [], []
-    escape = lambda text: Markup(html_text(text, lambda tex: tex))   # noqa: E731 - plain text, escaped
     for done, sheet in enumerate(variants.sheets, start=1):
         fragments = [Markup(exercise.render(_exercise_context(s, "html", lang, with_solutions=False,
                                                               figure=_html_figure(s, lang))))

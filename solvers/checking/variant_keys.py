@@ -7,7 +7,7 @@ student of the file, ``{exercise id: AnswerKey}``: the exercises without variant
 key; one with variants gets the key of the student's exercise
 (:func:`~robodyn.solvers.variants.apply.apply_variant`), whose solution reuses the symbolic
 one (:func:`~robodyn.solvers.variants.solution.variant_solution`: the numbers are recomputed,
-nothing is solved again; the students are shared out over the processors). A student's entry that misses an exercise with variants, or whose
+nothing is solved again, :mod:`robodyn.solvers.variants.student_numbers`). A student's entry that misses an exercise with variants, or whose
 parameters are not the exercise's, is an ExerciseError naming the file and the key.
 """
 
@@ -55,7 +55,7 @@ def load_variant_keys(paths: Iterable[str | Path], variants_path: str | Path,
 def student_keys(solved: Mapping[str, tuple[Exercise, Solution]], keys: Mapping[str, AnswerKey],
                  table: Mapping, source: str) -> dict[str, dict[str, AnswerKey]]:
     """``{student: {exercise id: key}}`` for every student of ``table`` (variants.json read)."""
-    from robodyn.solvers.variants.parallel import student_solutions
+    from robodyn.solvers.variants.student_numbers import student_solutions
     exercises = list(solved.values())
     tasks, places = [], []
     for student, drawn_by_exercise in table.items():

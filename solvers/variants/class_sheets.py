@@ -3,7 +3,7 @@
 In: exercise files, the roster (:mod:`.roster`) and the seed. Out: :class:`ClassVariants`:
 the table of numbers (``variants.json``'s content, roster order) and, per student, the
 solutions of their exercises (:func:`~.solution.variant_solution`: the symbolic solution
-reused, the numbers recomputed, over the processors: :mod:`.parallel`). An exercise without
+reused, the numbers recomputed: :mod:`.student_numbers`). An exercise without
 ``variants:`` is the same for everyone.
 """
 
@@ -16,7 +16,7 @@ from typing import Callable, Iterable
 from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.steps import Solution
 from robodyn.solvers.variants.draw import draw_values
-from robodyn.solvers.variants.parallel import student_solutions
+from robodyn.solvers.variants.student_numbers import student_solutions
 from robodyn.solvers.variants.physical import base_subs
 from robodyn.solvers.variants.quantities import Choice
 from robodyn.solvers.variants.roster import Student

@@ -11,8 +11,8 @@ mass integral read from its step), a robot's :func:`at_state` / values substitut
 :func:`robot_in_units`. A solution in CSE form, a composite body or a point mass is solved
 again instead (``solve``: always right, only slower).
 
-:func:`variant_numbers` is the costly part alone (small, picklable: what a worker process
-sends back, :mod:`.parallel`); :func:`with_numbers` puts it into the symbolic solution.
+:func:`variant_numbers` is the costly part alone; :func:`with_numbers` puts it into the
+symbolic solution.
 """
 
 from __future__ import annotations
