@@ -1,9 +1,10 @@
 r"""A class's variants -> files: each student's problem sheet, the teacher's key, variants.json.
 
 In: :class:`~robodyn.solvers.variants.class_sheets.ClassVariants`, the output folder, the
-format (``pdf`` | ``html``), the language and the key's form (``solutions``: one section per
-student with the worked solution at their numbers; ``table``: one table of every student's
-numeric answers). Out: ``DIR/<student_id>.<fmt>``, ``DIR/key.<fmt>``, ``DIR/variants.json``,
+format (``pdf`` | ``html``), the language and the key's form (``solutions``: each exercise's
+worked solution once, symbolically, as it is the same for everyone, then one section per
+student with their statements and the "Numerical values" of the solution at their numbers;
+``table``: one table of every student's numeric answers). Out: ``DIR/<student_id>.<fmt>``, ``DIR/key.<fmt>``, ``DIR/variants.json``,
 each written atomically (never over an input, never outside DIR: the ids are safe file names,
 checked by the roster reader, and checked again here).
 
@@ -11,7 +12,8 @@ PDF: every sheet goes into ONE LaTeX document (each starts on a new page and ann
 first page in the log, ``ROBODYN-SHEET:<n>:<page>``), typeset once, then split per student
 with poppler's ``pdfseparate``/``pdfunite``: one TeX run for the class instead of one per
 student. The key is a second document. Figures are drawn at each student's numbers, once per
-distinct set of the numbers a figure depends on (a robot's lengths, a body's sizes).
+distinct set of the numbers a figure depends on (a robot's lengths, a body's sizes), by
+forked worker processes, one per processor (matplotlib's 3-D drawing is what costs here).
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ from robodyn.solvers.errors import OutputError
 from robodyn.solvers.output_files import write_atomic
 from robodyn.solvers.time_limit import stage
 from robodyn.solvers.variants.roster import safe_student_id
+from robodyn.solvers.variants.solution import split_numeric
 from robodyn.solvers.variants.variants_file import variants_text
 from robodyn.templates import figures
 from robodyn.templates.messages import catalog
@@ -99,12 +102,20 @@ def _html(out, variants, lang, key_format, protect, progress) -> list[Path]:
     env = _sheets_environment("html")
     exercise = env.get_template("exercise.html")
     written, sheets = [], []
+    made: dict[tuple, dict | None] = {}
+
+    def figure(solution):   # drawn once per distinct set of the numbers it depends on
+        key = _figure_key(solution)
+        if key not in made:
+            made[key] = _html_figure(solution, lang)
+        return made[key]
+
     for done, sheet in enumerate(variants.sheets, start=1):
         fragments = [Markup(exercise.render(_exercise_context(s, "html", lang, with_solutions=False,
-                                                              figure=_html_figure(s, lang))))
+                                                              figure=figure(s))))
                      for s in sheet.solutions]
         page = env.get_template("key.html").render(
-            lang=lang, title=f"{words['sheet_title']}", table=None,
+            lang=lang, title=words["sheet_title"], table=None, shared=None, shared_title="",
             sheets=[{"student_word": words["student"], "name": sheet.student.name,
                      "id": sheet.student.id, "exercises": fragments}])
         written.append(write_atomic(out / f"{sheet.student.id}.html", page, protect=protect))
@@ -112,12 +123,16 @@ def _html(out, variants, lang, key_format, protect, progress) -> list[Path]:
             sheets.append({"student_word": words["student"], "name": sheet.student.name,
                            "id": sheet.student.id,
                            "exercises": [Markup(exercise.render(_exercise_context(
-                               s, "html", lang, with_solutions=True, figure=None)))
+                               split_numeric(s)[1], "html", lang, with_solutions=True, figure=None)))
                                for s in sheet.solutions]})
         if progress:
             progress(done, len(variants.sheets))
     table = _table(variants, lang, str) if key_format == "table" else None
-    key = env.get_template("key.html").render(lang=lang, title=words["key_title"], sheets=sheets, table=table)
+    shared = [] if key_format != "solutions" else [
+        Markup(exercise.render(_exercise_context(split_numeric(s)[0], "html", lang, with_solutions=True,
+                                                 figure=None))) for s in variants.symbolic]
+    key = env.get_template("key.html").render(lang=lang, title=words["key_title"], sheets=sheets,
+                                              table=table, shared=shared, shared_title=words["shared_title"])
     written.append(write_atomic(out / "key.html", key, protect=protect))
     return written
 
@@ -150,25 +165,58 @@ def _figure_key(solution) -> tuple:
     return (str(solution.exercise.id), tuple(used))
 
 
-def _figure_file(solution, lang: str, work: Path, made: dict) -> dict | None:
-    """The figure at this solution's numbers, drawn once per distinct set of the numbers it
-    depends on (two students with the same lengths share it)."""
-    key = _figure_key(solution)
-    if key not in made:
-        data = figures.figure_pdf(solution)
-        name = None
+_figure_jobs: list = []
+
+
+def _draw(index: int) -> bytes | None:
+    return figures.figure_pdf(_figure_jobs[index])
+
+
+def _set_jobs(jobs: list) -> None:
+    global _figure_jobs
+    from robodyn.solvers.time_limit import forget_inherited_limits
+    forget_inherited_limits()   # the command's time limit is the parent's to enforce
+    _figure_jobs = jobs
+
+
+def _draw_figures(variants, work: Path) -> dict[tuple, str | None]:
+    """Every distinct figure of the class as ``work/figure-<n>.pdf``: {figure key: file name}."""
+    import multiprocessing
+    import os
+    distinct: dict[tuple, object] = {}
+    for sheet in variants.sheets:
+        for solution in sheet.solutions:
+            distinct.setdefault(_figure_key(solution), solution)
+    keys, jobs = list(distinct), list(distinct.values())
+    cpus = os.cpu_count() or 1
+    if cpus > 1 and len(jobs) > 4 and "fork" in multiprocessing.get_all_start_methods():
+        from concurrent.futures import ProcessPoolExecutor
+        global _figure_jobs
+        _figure_jobs = jobs    # forked workers inherit the solutions: nothing is pickled on the way in
+        with ProcessPoolExecutor(max_workers=cpus, mp_context=multiprocessing.get_context("fork"),
+                                 initializer=_set_jobs, initargs=(jobs,)) as pool:
+            drawn = list(pool.map(_draw, range(len(jobs)), chunksize=max(1, len(jobs) // (4 * cpus))))
+        _figure_jobs = []
+    else:
+        drawn = [figures.figure_pdf(solution) for solution in jobs]
+    names: dict[tuple, str | None] = {}
+    for number, (key, data) in enumerate(zip(keys, drawn), start=1):
+        names[key] = None
         if data is not None:
-            name = f"figure-{len(made) + 1}.pdf"
-            (work / name).write_bytes(data)
-        made[key] = name
-    if made[key] is None:
-        return None
-    return {"src": made[key], "caption": tex_text(_caption(solution, lang))}
+            names[key] = f"figure-{number}.pdf"
+            (work / names[key]).write_bytes(data)
+    return names
 
 
-def _tex_document(env, lang, sheets, table=None) -> str:
+def _figure_file(solution, lang: str, names: dict) -> dict | None:
+    name = names.get(_figure_key(solution))
+    return None if name is None else {"src": name, "caption": tex_text(_caption(solution, lang))}
+
+
+def _tex_document(env, lang, sheets, table=None, shared=None) -> str:
     _, document = _words(lang)
-    return env.get_template("sheets.tex").render(babel=document["babel"], sheets=sheets, table=table)
+    return env.get_template("sheets.tex").render(babel=document["babel"], sheets=sheets, table=table,
+                                                 shared=shared)
 
 
 def _pdf(out, variants, lang, key_format, protect, progress) -> list[Path]:
@@ -179,20 +227,21 @@ def _pdf(out, variants, lang, key_format, protect, progress) -> list[Path]:
     total = len(variants.sheets)
     with tempfile.TemporaryDirectory(prefix="robodyn-sheets-") as folder:
         work = Path(folder)
-        made: dict[tuple, str | None] = {}
+        with stage("drawing the figures"):
+            names = _draw_figures(variants, work)
         sheets, keys = [], []
         for index, sheet in enumerate(variants.sheets):
             student = {"index": index, "student_word": tex_text(words["student"]),
                        "name": tex_text(sheet.student.name), "id": tex_text(sheet.student.id)}
-            with stage(f"drawing the figures of {sheet.student.id}"):
-                shown = [(s, _figure_file(s, lang, work, made)) for s in sheet.solutions]
+            shown = [(s, _figure_file(s, lang, names)) for s in sheet.solutions]
             sheets.append({**student, "title": tex_text(words["sheet_title"]),
                            "exercises": [exercise.render(_exercise_context(s, "tex", lang, with_solutions=False,
                                                                            figure=f)) for s, f in shown]})
             if key_format == "solutions":
                 keys.append({**student, "title": tex_text(words["key_title"]),
-                             "exercises": [exercise.render(_exercise_context(s, "tex", lang, with_solutions=True,
-                                                                             figure=None)) for s in sheet.solutions]})
+                             "exercises": [exercise.render(_exercise_context(
+                                 split_numeric(s)[1], "tex", lang, with_solutions=True, figure=None))
+                                 for s in sheet.solutions]})
             if progress:
                 progress(index + 1, total + 2)
         source = work / "sheets.tex"
@@ -207,7 +256,13 @@ def _pdf(out, variants, lang, key_format, protect, progress) -> list[Path]:
         if table is not None:
             table = {**table, "header": " & ".join(table["header"]),
                      "rows": [" & ".join(row) for row in table["rows"]]}
-        key_source.write_text(_tex_document(env, lang, keys, table), encoding="utf-8")
+        shared = None
+        if key_format == "solutions":
+            shared = {"title": tex_text(words["shared_title"]),
+                      "exercises": [exercise.render(_exercise_context(split_numeric(s)[0], "tex", lang,
+                                                                      with_solutions=True, figure=None))
+                                    for s in variants.symbolic]}
+        key_source.write_text(_tex_document(env, lang, keys, table, shared), encoding="utf-8")
         with stage("typesetting the key"):
             key_pdf = compile_pdf(key_source)
         written.append(write_atomic(out / "key.pdf", key_pdf.read_bytes(), protect=protect))

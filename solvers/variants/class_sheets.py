@@ -34,6 +34,7 @@ class StudentSheet:
 class ClassVariants:
     table: dict[str, dict[str, dict[str, Choice]]]
     sheets: tuple[StudentSheet, ...]
+    symbolic: tuple[Solution, ...] = ()     # each exercise's own solution, solved once
 
 
 def class_variants(paths: Iterable[str | Path], roster: list[Student], seed: str, *,
@@ -66,4 +67,4 @@ def class_variants(paths: Iterable[str | Path], roster: list[Student], seed: str
     sheets = tuple(StudentSheet(student, tuple(solutions.get((student.id, index), solution)
                                                for index, (_, solution) in enumerate(solved)))
                    for student in roster)
-    return ClassVariants(table, sheets)
+    return ClassVariants(table, sheets, tuple(solution for _, solution in solved))

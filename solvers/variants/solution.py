@@ -22,7 +22,7 @@ from dataclasses import replace
 from robodyn.solvers.exercise.model import BodyProblem, Exercise, RobotProblem
 from robodyn.solvers.steps import Solution, Step
 
-__all__ = ["variant_solution", "variant_numbers", "with_numbers"]
+__all__ = ["variant_solution", "variant_numbers", "with_numbers", "split_numeric"]
 
 Numbers = tuple[dict, tuple[Step, ...]] | Solution
 
@@ -81,3 +81,12 @@ def _robot(symbolic: Solution, exercise: Exercise):
 
 def _numeric_step(key: str, kind: str) -> bool:
     return key == f"section.{kind}.numeric" or key.startswith(f"{kind}.numeric.")
+
+
+def split_numeric(solution: Solution) -> tuple[Solution, Solution]:
+    """(the solution without its "Numerical values" section, only that section): the first
+    is the same for every student, the second is what their numbers change."""
+    kind = "body" if isinstance(solution.exercise.problem, BodyProblem) else "robot"
+    numeric = tuple(s for s in solution.steps if _numeric_step(s.key, kind))
+    rest = tuple(s for s in solution.steps if not _numeric_step(s.key, kind))
+    return replace(solution, steps=rest), replace(solution, steps=numeric, notes=())

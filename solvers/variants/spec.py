@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING, Mapping
 
 import sympy as sp
 
-from robodyn.solvers.errors import ExerciseError, ExpressionError
+from robodyn.solvers.errors import ExpressionError
 from robodyn.solvers.expressions.parser import parse_expression
 from robodyn.solvers.variants.quantities import (
     DIMENSION_NAMES, Choice, choice_of, read_choice, unit_factor_of,
@@ -222,7 +222,3 @@ def _check_satisfiable(r: FieldReader, problem: m.Problem, spec: VariantSpec) ->
                                         f"({'; '.join(c.text for c in spec.constraints)})",
                       hint="widen the ranges or relax the constraints")
 
-
-def located(error: ExerciseError, r: FieldReader, path: tuple, what: str) -> ExerciseError:
-    """``error`` (found checking one value) reported at the variant that caused it."""
-    return r.error(path, f"{what}: {error.message}", hint=error.hint)

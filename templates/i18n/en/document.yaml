@@ -18,6 +18,7 @@ document:
 sheets:
   sheet_title: "Problem sheet"
   student: "Student"
+  shared_title: "Worked solutions (the same for every student)"
   key_title: "Answer key"
   table_title: "Numeric answers"
   exercise: "Exercise"

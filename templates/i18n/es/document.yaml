@@ -18,6 +18,7 @@ document:
 sheets:
   sheet_title: "Hoja de problemas"
   student: "Estudiante"
+  shared_title: "Soluciones desarrolladas (las mismas para todos)"
   key_title: "Solucionario"
   table_title: "Respuestas numéricas"
   exercise: "Ejercicio"
