@@ -18,28 +18,63 @@ symbolic solution.
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import Mapping
+
+import sympy as sp
 
 from robodyn.solvers.exercise.model import BodyProblem, Exercise, RobotProblem
 from robodyn.solvers.steps import Solution, Step
 
-__all__ = ["variant_solution", "variant_numbers", "with_numbers", "split_numeric"]
+__all__ = ["variant_solution", "variant_numbers", "with_numbers", "split_numeric", "prepare"]
 
 Numbers = tuple[dict, tuple[Step, ...]] | Solution
 
 
-def variant_solution(symbolic: Solution, exercise: Exercise) -> Solution:
-    """``exercise`` (a student's) solved by reusing ``symbolic`` (the same exercise's)."""
-    return with_numbers(symbolic, exercise, variant_numbers(symbolic, exercise))
+def variant_solution(symbolic: Solution, exercise: Exercise, prepared: dict | None = None) -> Solution:
+    """``exercise`` (a student's) solved by reusing ``symbolic`` (the same exercise's);
+    ``prepared``: :func:`prepare` of the exercise, when many students are solved."""
+    return with_numbers(symbolic, exercise, variant_numbers(symbolic, exercise, prepared))
 
 
-def variant_numbers(symbolic: Solution, exercise: Exercise) -> Numbers:
+def prepare(symbolic: Solution, exercise: Exercise) -> dict | None:
+    """A robot's results at its state with every value that no student changes already put in
+    (exact), so each student's numbers substitute into much smaller expressions, and every
+    entry that no varied parameter reaches already a number (the solver's own
+    :func:`~robodyn.solvers.robots.numbers.number`); None when there is nothing to prepare.
+    Exact substitution in two steps is the same value as in one, so the numbers are the
+    solver's own."""
+    from robodyn.solvers.expressions.numbers import as_sympy
+    from robodyn.solvers.robots.numbers import number, state_mapping
+    problem = exercise.problem
+    if not isinstance(problem, RobotProblem) or problem.state is None or exercise.variants is None:
+        return None
+    varied = set(exercise.variants.names)
+    fixed = {name: value for name, value in state_mapping(problem.robot, problem.values, problem.state).items()
+             if name not in varied}
+
+    def put(x):
+        if isinstance(x, bool) or x in (sp.true, sp.false):
+            return x
+        if isinstance(x, Mapping):
+            return {k: put(v) for k, v in x.items()}
+        if isinstance(x, sp.MatrixBase):
+            matrix = sp.ImmutableMatrix(x.rows, x.cols, [put(e) for e in x])
+            return matrix if matrix.free_symbols else _Ready(matrix)
+        x = as_sympy(x)
+        x = x.xreplace({s: fixed[s.name] for s in x.free_symbols if s.name in fixed})
+        return x if x.free_symbols else number(x, {})
+
+    return {key: put(value) for key, value in symbolic.results.items() if key != "cse"}
+
+
+def variant_numbers(symbolic: Solution, exercise: Exercise, prepared: dict | None = None) -> Numbers:
     """(``numeric``, the numeric steps) of the student's exercise; or its whole solution
     when the symbolic one cannot be reused."""
     problem = exercise.problem
     if isinstance(problem, BodyProblem) and problem.body.shape not in ("composite", "point"):
         return _body(symbolic, exercise)
     if isinstance(problem, RobotProblem) and not any(s.key.startswith("fast.") for s in symbolic.steps):
-        return _robot(symbolic, exercise)
+        return _robot(symbolic, exercise, prepared)
     from robodyn.solvers.solve import solve
     return solve(exercise)
 
@@ -63,20 +98,49 @@ def _body(symbolic: Solution, exercise: Exercise):
     return numeric, tuple(numeric_steps(problem, numeric))
 
 
-def _robot(symbolic: Solution, exercise: Exercise):
+def _robot(symbolic: Solution, exercise: Exercise, prepared: dict | None = None):
     from robodyn.solvers.numeric_units import robot_in_units, robot_numeric_steps
     from robodyn.solvers.robots.numbers import at_state, state_mapping, state_steps
     problem = exercise.problem
     results = dict(symbolic.results)
     steps: list[Step] = []
     if problem.state is not None:
-        numeric = at_state(results, state_mapping(problem.robot, problem.values, problem.state))
+        named = state_mapping(problem.robot, problem.values, problem.state)
+        numeric = at_state(results, named) if prepared is None else _at_state(prepared, named)
         steps = state_steps(problem.robot, problem.state, numeric)
     else:
         from robodyn.solvers.robots.solver import numeric_at_values
         numeric = numeric_at_values(results, problem.values, problem.robot) if problem.values else {}
     numeric = robot_in_units(exercise, numeric)
     return numeric, robot_numeric_steps(exercise, tuple(steps), numeric)
+
+
+class _Ready:
+    """A prepared matrix that is numbers already (the same for every student)."""
+
+    __slots__ = ("value",)
+
+    def __init__(self, value):
+        self.value = value
+
+
+def _at_state(prepared: dict, named: dict) -> dict:
+    """:func:`~robodyn.solvers.robots.numbers.at_state` of :func:`prepare`-d results: the
+    entries already numbers are kept."""
+    from robodyn.solvers.robots.numbers import number
+
+    def put(x):
+        if isinstance(x, _Ready):   # a matrix no varied parameter reaches, already numbers
+            return x.value
+        if isinstance(x, sp.MatrixBase):
+            return sp.ImmutableMatrix(x.rows, x.cols, [put(e) for e in x])
+        if isinstance(x, sp.Float) or isinstance(x, bool) or x in (sp.true, sp.false):
+            return x
+        if isinstance(x, Mapping):
+            return {k: put(v) for k, v in x.items()}
+        return number(x, named)
+
+    return {key: put(value) for key, value in prepared.items()}
 
 
 def _numeric_step(key: str, kind: str) -> bool:

@@ -55,8 +55,12 @@ def test_each_pdf_sheet_carries_its_students_numbers_and_the_key_every_students(
         assert f"m3 = {table[student]['u05-e10v']['m3']}" in text.replace("m₃", "m3").replace("m 3", "m3")
         assert "Solución" not in text                                   # no solutions on a sheet
     key = pdf_text(out / "key.pdf")
-    assert "Lucía Fernández (A1)" in key and "Tomás Köhler (B2)" in key
-    assert "Solución" in key
+    assert "Solución" in key                                            # the worked solutions, once
+    first, second = key.index("Lucía Fernández (A1)"), key.index("Tomás Köhler (B2)")
+    for student, section in (("A1", key[first:second]), ("B2", key[second:])):
+        cone = table[student]["u05-e09v"]
+        assert f"R = {cone['R']}, h = {cone['h']}" in section           # each section at its numbers
+        assert "Valores numéricos" in section
 
 
 def test_html_sheets_and_the_table_key(tmp_path):
