@@ -14,7 +14,7 @@ from robodyn.solvers.solve import solve
 from robodyn.solvers.variants.apply import apply_variant
 from robodyn.solvers.variants.draw import draw_values
 from robodyn.solvers.variants.physical import base_subs
-from robodyn.solvers.variants.solution import variant_solution
+from robodyn.solvers.variants.solution import prepare, variant_solution
 
 ROOT = Path(__file__).resolve().parents[2]
 VARIANTS = ROOT / "exercises" / "variants"
@@ -51,6 +51,11 @@ def test_reusing_the_symbolic_solution_equals_solving_the_variant(name, student)
     assert [s.key for s in reused.steps] == [s.key for s in direct.steps]
     numeric_steps = [s for s in direct.steps if "numeric" in s.key]
     assert numeric_steps and [s.data for s in reused.steps if "numeric" in s.key] == [s.data for s in numeric_steps]
+    # the class path: the exercise prepared once (state and unvaried values put in) gives the same numbers
+    symbolic = cached_solve(exercise)
+    prepared = variant_solution(symbolic, variant, prepare(symbolic, exercise))
+    for key in direct.numeric:
+        assert numbers(prepared.numeric[key]) == numbers(reused.numeric[key])
 
 
 def test_the_cone_key_is_the_textbook_closed_form_at_the_students_numbers():
