@@ -13,6 +13,7 @@ with a neighbour's numbers, 10 % just wrong; `check --variants` (each student's 
 one symbolic solve, then copy detection) against the peer in the same run: `check` of the
 same files against the shared key (no variants). Both as whole processes, warm cache.
 
+Wall and CPU time (user + system of the command and its children: TeX, poppler, workers).
 Not a test: nothing is asserted.
 
     .venv/bin/python bench/bench_sheets.py [--part all|sheets|check] [--students 100]
@@ -21,9 +22,9 @@ Not a test: nothing is asserted.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import random
+import resource
 import subprocess
 import sys
 import tempfile
@@ -57,15 +58,24 @@ def roster(folder: Path, students: int) -> Path:
     return path
 
 
-def timed(args: list[str], cache: Path) -> float:
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def timed(args: list[str], cache: Path) -> tuple[float, float]:
+    """(wall, CPU) seconds of one robodyn command as a process; CPU counts its children
+    (TeX, poppler, worker processes): on a machine shared with other work the wall time
+    grows, the CPU time does not."""
     env = {**os.environ, "ROBODYN_CACHE_DIR": str(cache)}
     command = [sys.executable, "-c", "from robodyn.cli.main import main; main()", *args]
+    cpu = _children_cpu()
     started = time.perf_counter()
     result = subprocess.run(command, env=env, capture_output=True, text=True)
     elapsed = time.perf_counter() - started
     if result.returncode not in (0, 1):
         raise SystemExit(f"{' '.join(args[:2])} failed:\n{result.stderr}")
-    return elapsed
+    return elapsed, _children_cpu() - cpu
 
 
 def sheets_rows(folder: Path, students: int) -> list[tuple[str, str, str]]:
@@ -76,10 +86,10 @@ def sheets_rows(folder: Path, students: int) -> list[tuple[str, str, str]]:
                     str(folder / "sheets")], cache)
     pages = len(list((folder / "sheets").glob("S*.pdf")))
     render = timed(["render", *paths, "-f", "pdf", "-o", str(folder / "plain.pdf")], folder / "cache-render")
-    return [(f"sheets: {students} students x 4 exercises, PDF (cold cache)", f"{sheets:.1f} s",
-             f"{pages} sheets + key.pdf + variants.json; target < 60 s"),
-            ("floor: one render of the 4 exercises, PDF (cold cache)", f"{render:.1f} s",
-             "one shared solution set")]
+    return [(f"sheets: {students} students x 4 exercises, PDF (cold cache)", f"{sheets[0]:.1f} s",
+             f"{sheets[1]:.1f} s", f"{pages} sheets + key.pdf + variants.json; target < 60 s"),
+            ("floor: one render of the 4 exercises, PDF (cold cache)", f"{render[0]:.1f} s",
+             f"{render[1]:.1f} s", "one shared solution set")]
 
 
 def answers(folder: Path, students: int, variants: Path, paths: list[Path]) -> Path:
@@ -120,16 +130,17 @@ def check_rows(folder: Path, students: int) -> list[tuple[str, str, str]]:
     with_variants = timed(["check", str(files), *keys, "--variants", str(variants), "--format", "json"], cache)
     plain = timed(["check", str(files), *keys, "--format", "json"], cache)
     count = sum(len(ITEMS[k]) for k in ("body", "robot")) * 2
-    return [(f"check --variants: {students} students x {count} numeric items", f"{with_variants:.1f} s",
-             "own keys + copy detection; target < 15 s"),
-            ("peer: check of the same files, shared key", f"{plain:.1f} s", "no variants")]
+    return [(f"check --variants: {students} students x {count} numeric items", f"{with_variants[0]:.1f} s",
+             f"{with_variants[1]:.1f} s", "own keys + copy detection; target < 15 s"),
+            ("peer: check of the same files, shared key", f"{plain[0]:.1f} s", f"{plain[1]:.1f} s",
+             "no variants")]
 
 
-def print_table(rows: list[tuple[str, str, str]]) -> None:
-    width = max(len(task) for task, _, _ in rows)
-    print(f"{'task'.ljust(width)}  {'wall':>8}  notes")
-    for task, seconds, notes in rows:
-        print(f"{task.ljust(width)}  {seconds:>8}  {notes}")
+def print_table(rows: list[tuple[str, str, str, str]]) -> None:
+    width = max(len(row[0]) for row in rows)
+    print(f"{'task'.ljust(width)}  {'wall':>8}  {'CPU':>8}  notes")
+    for task, wall, cpu, notes in rows:
+        print(f"{task.ljust(width)}  {wall:>8}  {cpu:>8}  {notes}")
 
 
 def main() -> None:
@@ -137,7 +148,7 @@ def main() -> None:
     parser.add_argument("--part", choices=("all", "sheets", "check"), default="all")
     parser.add_argument("--students", type=int, default=100)
     args = parser.parse_args()
-    print(f"cpus: {os.cpu_count()}")
+    print(f"cpus: {os.cpu_count()}, load average before: {os.getloadavg()[0]:.1f}")
     with tempfile.TemporaryDirectory(prefix="robodyn-bench-sheets-") as work:
         folder = Path(work)
         if args.part in ("all", "sheets"):

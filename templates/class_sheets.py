@@ -284,18 +284,27 @@ def _split(pdf: Path, log: Path, variants, out: Path, protect, work: Path) -> li
         raise OutputError("the sheets' document did not mark every student's first page")
     pieces = work / "pages"
     pieces.mkdir()
+    ranges = []
+    for index in range(len(variants.sheets)):
+        last = starts[index + 1] - 1 if index + 1 < len(variants.sheets) else count
+        ranges.append((starts[index], last))
+
+    def unite(index: int) -> Path:
+        first, last = ranges[index]
+        target = work / f"student-{index}.pdf"
+        parts = [str(pieces / f"p-{page}.pdf") for page in range(first, last + 1)]
+        if len(parts) == 1:
+            shutil.copyfile(parts[0], target)
+        else:
+            subprocess.run(["pdfunite", *parts, str(target)], check=True, capture_output=True, timeout=120)
+        return target
+
     with stage("splitting the sheets"):
         subprocess.run(["pdfseparate", str(pdf), str(pieces / "p-%d.pdf")], check=True,
                        capture_output=True, timeout=300)
-        written = []
-        for index, sheet in enumerate(variants.sheets):
-            first = starts[index]
-            last = starts[index + 1] - 1 if index + 1 < len(variants.sheets) else count
-            target = work / f"student-{index}.pdf"
-            parts = [str(pieces / f"p-{page}.pdf") for page in range(first, last + 1)]
-            if len(parts) == 1:
-                shutil.copyfile(parts[0], target)
-            else:
-                subprocess.run(["pdfunite", *parts, str(target)], check=True, capture_output=True, timeout=120)
-            written.append(write_atomic(out / f"{sheet.student.id}.pdf", target.read_bytes(), protect=protect))
-    return written
+        from concurrent.futures import ThreadPoolExecutor
+        import os
+        with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:   # the work is in pdfunite
+            united = list(pool.map(unite, range(len(variants.sheets))))
+        return [write_atomic(out / f"{sheet.student.id}.pdf", target.read_bytes(), protect=protect)
+                for sheet, target in zip(variants.sheets, united)]
