@@ -33,6 +33,7 @@ from robodyn.templates.layout import EntryNamer
 from robodyn.templates.text_wrap import (
     CONTINUATION, FormBreaker, rendered, text_columns, visible_width, wrap_linear, wrap_prose,
 )
+from robodyn.templates.statement_values import statement_with_values
 from robodyn.templates.units_text import unit_unicode
 
 __all__ = ["FORMATS", "render_solution", "render_document", "write_atomic"]
@@ -242,7 +243,9 @@ def _exercise_context(solution, fmt: str, lang: str, *, with_solutions: bool,
         "heading": _untrusted(heading, fmt),
         "plain_heading": heading,
         "anchor": "ex-" + "".join(ch if ch.isalnum() else "-" for ch in str(exercise.id)),
-        "statement": _statement(exercise.statement.get(lang), fmt, by_label),
+        "statement": _statement(statement_with_values(exercise.statement.get(lang),
+                                                      getattr(exercise, "variants", None), lang),
+                                fmt, by_label),
         "solution_heading": _heading(exercise, lang, "solution"),
         "blocks": blocks,
         "figure": figure,

@@ -52,32 +52,44 @@ def neutralised(cell: Any) -> Any:
     return cell
 
 
-def gradebook_rows(report: CheckReport) -> list[list[Any]]:
+def gradebook_rows(report: CheckReport, copies: Iterable | None = None) -> list[list[Any]]:
     """The item gradebook's rows, without the header: one per graded item. A student none
     of whose answers could be used still has a row (no exercise, no item, ``invalid``, 0 of
-    0): the gradebook lists everyone with a readable id."""
+    0): the gradebook lists everyone with a readable id. ``copies`` (``check --variants``,
+    :mod:`.copy_detection`) adds a last cell, ``fits_variant_of``: the students whose
+    numbers a wrong answer fits."""
+    fits: dict[tuple, list[str]] | None = None
+    if copies is not None:
+        fits = {}
+        for found in copies:
+            fits.setdefault((found.student, found.exercise, found.item), []).append(found.other)
     rows = []
     for student in report.students:
-        items = [(item.exercise, item.item, item.verdict, score_number(item.score),
-                  score_number(item.max_score)) for item in student.items] or [("", "", "invalid", 0, 0)]
+        items = [[item.exercise, item.item, item.verdict, score_number(item.score),
+                  score_number(item.max_score)]
+                 + ([" ".join(fits.get((student.id, item.exercise, item.item), ()))] if fits is not None else [])
+                 for item in student.items] \
+            or [["", "", "invalid", 0, 0] + ([""] if fits is not None else [])]
         rows += [[student.id, student.name, *item] for item in items]
     return rows
 
 
 def write_gradebook(path: str | Path, report: CheckReport, *, protect: Iterable[Path] = (),
-                    format: str = "csv") -> None:
+                    format: str = "csv", copies: Iterable | None = None) -> None:
     """The gradebook in ``format`` (one of :data:`GRADEBOOK_FORMATS`), UTF-8, written
     atomically (never over one of ``protect``, the input files, nor over a device, FIFO or
     folder). ``csv``: one row per graded item with a header; ``json``: those rows as
     objects keyed by :data:`GRADEBOOK_COLUMNS`; ``moodle``, ``canvas``: one row per student
-    (:func:`~robodyn.solvers.checking.gradebook_lms.lms_rows`)."""
+    (:func:`~robodyn.solvers.checking.gradebook_lms.lms_rows`). ``copies`` (``check
+    --variants``) adds the column ``fits_variant_of`` to ``csv`` and ``json``."""
     check_outputs(Path(path), None, protect)
+    columns = GRADEBOOK_COLUMNS + (("fits_variant_of",) if copies is not None else ())
     if format == "json":
-        data = [dict(zip(GRADEBOOK_COLUMNS, row)) for row in gradebook_rows(report)]
+        data = [dict(zip(columns, row)) for row in gradebook_rows(report, copies)]
         write_atomic(path, json.dumps(data, ensure_ascii=False, indent=2) + "\n", protect=protect)
         return
     if format == "csv":
-        rows = [list(GRADEBOOK_COLUMNS)] + [[neutralised(cell) for cell in row] for row in gradebook_rows(report)]
+        rows = [list(columns)] + [[neutralised(cell) for cell in row] for row in gradebook_rows(report, copies)]
     elif format in ("moodle", "canvas"):
         from robodyn.solvers.checking.gradebook_lms import lms_rows
         rows = lms_rows(report, format)

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
-from typing import Literal, Mapping, Union
+from typing import Any, Literal, Mapping, Union
 
 import sympy as sp
 
@@ -326,6 +326,7 @@ class Exercise:
     grading: Grading = field(default_factory=Grading)
     figure: FigureName | None = None
     figure_references: tuple[FigureReference, ...] = ()
+    variants: Any = None   # a solvers.variants.spec.VariantSpec: what varies per student (docs/variants.md)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
