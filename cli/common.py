@@ -1,9 +1,13 @@
-"""What every command shares: the human language of the prose, and turning a RobodynError
-into one message and exit code 2."""
+"""What every command shares: the human language of the prose, turning a RobodynError
+into one message and exit code 2, and the shell completion of exercise paths.
+
+Nothing here imports sympy: ``robodyn --help`` and shell completion (which runs the
+command once per Tab) stay as fast as Typer itself."""
 
 from __future__ import annotations
 
 import functools
+import os
 import sys
 from enum import Enum
 from typing import Annotated, Any, Callable, TypeVar
@@ -12,7 +16,8 @@ import typer
 
 from robodyn.solvers.errors import RobodynError
 
-__all__ = ["exit_on_error", "USAGE_ERROR", "Language", "Timeout", "DEFAULT_TIMEOUT", "MAX_TIMEOUT", "NoCache"]
+__all__ = ["exit_on_error", "USAGE_ERROR", "Language", "Timeout", "DEFAULT_TIMEOUT", "MAX_TIMEOUT", "NoCache",
+           "complete_exercise_path", "EXERCISE_SUFFIXES"]
 
 USAGE_ERROR = 2
 F = TypeVar("F", bound=Callable[..., Any])
@@ -63,3 +68,34 @@ def exit_on_error(func: F) -> F:
             raise typer.Exit(error.exit_code) from None
 
     return wrapper  # type: ignore[return-value]
+
+
+EXERCISE_SUFFIXES = (".yaml", ".yml")
+
+
+def complete_exercise_path(incomplete: str) -> list[str]:
+    """Shell completion of an exercise path: the folders and ``*.yaml``/``*.yml`` files
+    whose path starts with ``incomplete`` (folders end in ``/``; hidden entries only when
+    ``incomplete`` names a dot), sorted. Typer calls it on Tab (``--install-completion``).
+
+    >>> complete_exercise_path("/nonexistent-folder/")
+    []
+    """
+    folder, prefix = os.path.split(incomplete)
+    try:
+        entries = list(os.scandir(folder or "."))
+    except OSError:   # no such folder, not readable
+        return []
+    found = []
+    for entry in entries:
+        if not entry.name.startswith(prefix) or (entry.name.startswith(".") and not prefix.startswith(".")):
+            continue
+        path = os.path.join(folder, entry.name)
+        try:
+            if entry.is_dir():
+                found.append(path + os.sep)
+            elif entry.name.lower().endswith(EXERCISE_SUFFIXES):
+                found.append(path)
+        except OSError:   # a broken link
+            continue
+    return sorted(found)

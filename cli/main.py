@@ -15,19 +15,16 @@ from typing import Annotated, List
 import typer
 
 from robodyn.solvers.errors import RobodynError
-from robodyn.solvers.exercise.loader import load_exercise
-from robodyn.solvers.serialize import solution_to_data
-from robodyn.solvers.solution_cache import cached_solve
 from robodyn.solvers.time_limit import command_time_limit, stage
 
-from .common import DEFAULT_TIMEOUT, USAGE_ERROR, Language, NoCache, Timeout, exit_on_error
+from .common import (DEFAULT_TIMEOUT, USAGE_ERROR, Language, NoCache, Timeout, complete_exercise_path,
+                     exit_on_error)
 
 app = typer.Typer(
     name="robodyn",
     help="Solve robot kinematics and dynamics exercises step by step, render solution sets "
          "(Markdown, LaTeX, PDF, HTML; Spanish or English) and check students' answers.",
     no_args_is_help=True,
-    add_completion=False,
     pretty_exceptions_enable=False,
 )
 
@@ -48,7 +45,7 @@ class Form(str, Enum):
 @app.command()
 @exit_on_error
 def solve(
-    file: Annotated[Path, typer.Argument(help="An exercise YAML file.")],
+    file: Annotated[Path, typer.Argument(help="An exercise YAML file.", autocompletion=complete_exercise_path)],
     format: Annotated[SolveFormat, typer.Option("--format", "-f", help="text: results and steps on the terminal; json: the JSON contract; md/tex: the step-by-step solution.")] = SolveFormat.text,
     lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the prose.")] = Language.es,
     form: Annotated[Form, typer.Option("--form", help="Robots' dynamic model: readable (as a teacher writes it), cse (temporaries, then results) or auto (cse beyond 4 joints).")] = Form.auto,
@@ -57,6 +54,9 @@ def solve(
     no_cache: NoCache = False,
 ) -> None:
     """Solve one exercise and print its results with every intermediate step."""
+    from robodyn.solvers.exercise.loader import load_exercise   # sympy: not for --help
+    from robodyn.solvers.solution_cache import cached_solve
+
     with command_time_limit(timeout):
         exercise = load_exercise(file)
         solution = cached_solve(exercise, form=form.value, cache=not no_cache)   # each names its stage
@@ -65,6 +65,7 @@ def solve(
             from robodyn.solvers.checking.targets import answer_items
             text = "\n".join(answer_items(build_key(exercise, solution)))
         elif format is SolveFormat.json:
+            from robodyn.solvers.serialize import solution_to_data
             text = json.dumps(solution_to_data(solution), ensure_ascii=False, indent=2, allow_nan=False)
         else:
             from robodyn.templates.rendering import render_solution
@@ -75,9 +76,12 @@ def solve(
 
 @app.command()
 def validate(
-    files: Annotated[List[Path], typer.Argument(help="Exercise YAML files to check.")],
+    files: Annotated[List[Path], typer.Argument(help="Exercise YAML files to check.",
+                                                autocompletion=complete_exercise_path)],
 ) -> None:
     """Check exercise files without solving them: one located message per bad file."""
+    from robodyn.solvers.exercise.loader import load_exercise   # sympy: not for --help
+
     failures = 0
     for file in files:
         try:

@@ -8,7 +8,8 @@ from typing import Annotated, Optional
 
 import typer
 
-from robodyn.cli.common import DEFAULT_TIMEOUT, Language, NoCache, Timeout, exit_on_error
+from robodyn.cli.common import (DEFAULT_TIMEOUT, Language, NoCache, Timeout, complete_exercise_path,
+                                exit_on_error)
 from robodyn.solvers.errors import OutputError
 from robodyn.solvers.output_files import check_output_path
 from robodyn.solvers.time_limit import command_time_limit, stage
@@ -79,7 +80,8 @@ def register(app: typer.Typer) -> None:
     @app.command("render", help=_HELP)
     @exit_on_error
     def render(
-        paths: Annotated[list[Path], typer.Argument(help="Exercise files and/or folders.")],
+        paths: Annotated[list[Path], typer.Argument(help="Exercise files and/or folders.",
+                                                    autocompletion=complete_exercise_path)],
         fmt: Annotated[str, typer.Option("--format", "-f",
                                          help="md | tex | pdf | html (text: terminal).")] = "md",
         lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the prose.")] = Language.es,
