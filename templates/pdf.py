@@ -1,6 +1,14 @@
-"""LaTeX source -> PDF with latexmk (or pdflatex twice), in the source's folder.
+"""LaTeX source -> PDF with pdflatex, in the source's folder, in the fewest passes.
 
 In: the path of a ``.tex`` file whose figures sit next to it. Out: the path of the PDF.
+
+Passes: pdflatex runs until the files that one pass writes for the next (the table of
+contents ``.toc``, ``.lof``, ``.lot``, ``.out`` and the labels of the ``.aux``) come out as
+they went in, at most :data:`MAX_PASSES` times. A document with nothing to resolve takes one
+pass. For a table of contents, the ``.toc`` is seeded before the first pass with the
+entries the source adds (``\addcontentsline``, page 0): the first pass then lays the
+contents out at their final length, so the pages it records are already right and the
+second pass confirms them: two passes where latexmk, starting from nothing, needs three.
 Errors are :class:`~robodyn.solvers.errors.OutputError`: no TeX engine (with the command to
 install one), a TeX run past :data:`TEX_TIME_LIMIT`, or a LaTeX error shown as the failing
 lines of the generated source with their line numbers (not the whole log).
@@ -22,13 +30,14 @@ import shutil
 import signal
 import subprocess
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from robodyn.solvers.errors import ExerciseError, OutputError
 from robodyn.templates.tex_safety import untypeset_character
 
-__all__ = ["compile_pdf", "tex_engine", "overfull_boxes", "check_typesettable", "INSTALL_HINT",
-           "TEX_TIME_LIMIT"]
+__all__ = ["compile_pdf", "build_pdf", "PdfBuild", "tex_engine", "overfull_boxes", "check_typesettable",
+           "INSTALL_HINT", "TEX_TIME_LIMIT", "MAX_PASSES"]
 
 INSTALL_HINT = ("install a TeX distribution: `apt-get install texlive-latex-base "
                 "texlive-latex-recommended texlive-latex-extra texlive-lang-spanish latexmk "
@@ -36,14 +45,25 @@ INSTALL_HINT = ("install a TeX distribution: `apt-get install texlive-latex-base
                 "(https://miktex.org)")
 # Seconds one TeX run may take (the 7-joint Panda's CSE document compiles in about 10 s).
 TEX_TIME_LIMIT = 120
+# pdflatex passes at most: a document whose references still move after that is left as is
+MAX_PASSES = 4
 _ERROR_LINE = re.compile(r"^l\.(\d+)", re.M)
+_PASS_OUTPUTS = (".toc", ".lof", ".lot", ".out")    # written by one pass, read by the next
+_AUX_REFERENCE = re.compile(r"^\\(?:newlabel|bibcite|contentsline|@writefile)\b.*$", re.M)
+_CONTENTS_ENTRY = re.compile(r"^\\addcontentsline\{toc\}\{(\w+)\}\{(.*)\}[ \t]*$", re.M)
+
+
+@dataclass(frozen=True)
+class PdfBuild:
+    """A compiled PDF and the number of pdflatex passes it took."""
+
+    path: Path
+    passes: int
 
 
 def tex_engine() -> list[str] | None:
-    """The command that builds a PDF here: latexmk if present, else pdflatex; None if neither."""
-    if shutil.which("latexmk") and shutil.which("pdflatex"):
-        return ["latexmk", "-pdf", "-interaction=nonstopmode", "-halt-on-error",
-                "-no-shell-escape"]
+    """The command that builds a PDF here (pdflatex, run as often as the references need);
+    None without it."""
     if shutil.which("pdflatex"):
         return ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape"]
     return None
@@ -104,19 +124,67 @@ def _kill_group(process: subprocess.Popen) -> None:
 def compile_pdf(source: Path, *, time_limit: float = TEX_TIME_LIMIT) -> Path:
     """Compile ``source`` in its folder; return the PDF's path. Each TeX run may take at
     most ``time_limit`` seconds."""
+    return build_pdf(source, time_limit=time_limit).path
+
+
+def build_pdf(source: Path, *, time_limit: float = TEX_TIME_LIMIT) -> PdfBuild:
+    """:func:`compile_pdf`, telling also how many passes it took."""
     command = tex_engine()
     if command is None:
-        raise OutputError(f"no TeX engine found (latexmk or pdflatex); {INSTALL_HINT}")
-    runs = 1 if command[0] == "latexmk" else 2      # pdflatex twice for the contents
-    for _ in range(runs):
+        raise OutputError(f"no TeX engine found (pdflatex); {INSTALL_HINT}")
+    _seed_contents(source)
+    before = _pass_state(source)
+    passes = 0
+    while passes < MAX_PASSES:
+        passes += 1
         if _run(command, source, time_limit) != 0:
             log = source.with_suffix(".log")
             text = log.read_text(encoding="utf-8", errors="replace") if log.exists() else ""
             raise _failure(source, text)
+        after = _pass_state(source)
+        if after == before:     # nothing moved: the next pass would print the same
+            break
+        before = after
     pdf = source.with_suffix(".pdf")
     if not pdf.exists():
         raise OutputError(f"LaTeX produced no PDF for {source.name}")
-    return pdf
+    return PdfBuild(pdf, passes)
+
+
+def _pass_state(source: Path) -> tuple:
+    """What a pass hands to the next: the contents files and the references of the .aux."""
+    def text(suffix: str) -> str | None:
+        path = source.with_suffix(suffix)
+        return path.read_text(encoding="utf-8", errors="replace") if path.exists() else None
+
+    aux = text(".aux")
+    references = tuple(_AUX_REFERENCE.findall(aux)) if aux else ()
+    return (references, *(text(suffix) for suffix in _PASS_OUTPUTS))
+
+
+def _seed_contents(source: Path) -> None:
+    """Write the ``.toc`` the first pass reads: every ``\\addcontentsline{toc}`` entry of
+    the source on page 0, so the contents take their final room at once. Nothing is
+    written when a ``.toc`` exists, the source has no entries, or an entry is not one
+    balanced line (then the passes start from nothing, as latexmk does)."""
+    toc = source.with_suffix(".toc")
+    if toc.exists():
+        return
+    entries = _CONTENTS_ENTRY.findall(source.read_text(encoding="utf-8"))
+    if not entries or not all(_balanced(text) for _, text in entries):
+        return
+    toc.write_text("".join(f"\\contentsline {{{level}}}{{{text}}}{{0}}{{}}%\n"
+                           for level, text in entries), encoding="utf-8")
+
+
+def _balanced(text: str) -> bool:
+    """Whether the braces of ``text`` (escaped ones, ``\\{``, aside) pair up."""
+    depth = 0
+    for char in re.sub(r"\\\\|\\[{}]", "", text):
+        depth += {"{": 1, "}": -1}.get(char, 0)
+        if depth < 0:
+            return False
+    return depth == 0
 
 
 def _texts(exercise, lang: str):
