@@ -49,6 +49,7 @@ def solve(
     format: Annotated[SolveFormat, typer.Option("--format", "-f", help="text: results and steps on the terminal; json: the JSON contract; md/tex: the step-by-step solution.")] = SolveFormat.text,
     lang: Annotated[Language, typer.Option("--lang", "-l", help="Language of the prose.")] = Language.es,
     form: Annotated[Form, typer.Option("--form", help="Robots' dynamic model: readable (as a teacher writes it), cse (temporaries, then results) or auto (cse beyond 4 joints).")] = Form.auto,
+    expand: Annotated[bool, typer.Option("--expand", help="JSON of the CSE form: also give tau, M, C, G as full expressions (without it they are only in results.cse: the Panda's JSON is 0.3 MB instead of 27 MB).")] = False,
     items: Annotated[bool, typer.Option("--items", help="Print the item paths a student may answer for this exercise (docs/answers.md), one per line: whole results, then their entries.")] = False,
     timeout: Timeout = DEFAULT_TIMEOUT,
     no_cache: NoCache = False,
@@ -66,7 +67,7 @@ def solve(
             text = "\n".join(answer_items(build_key(exercise, solution)))
         elif format is SolveFormat.json:
             from robodyn.solvers.serialize import solution_to_data
-            text = json.dumps(solution_to_data(solution), ensure_ascii=False, indent=2, allow_nan=False)
+            text = json.dumps(solution_to_data(solution, expand=expand), ensure_ascii=False, indent=2, allow_nan=False)
         else:
             from robodyn.templates.rendering import render_solution
             with stage(f"rendering {format.value}"):

@@ -8,6 +8,10 @@ as a double gets, always finite: a numeric result that overflows a double is an
 ``NaN``); one with an entry that still depends on symbols (a joint variable) is strings in
 every entry, exact, so that a matrix is never numbers and strings mixed. ``numeric_units``
 gives the unit of each number (:mod:`robodyn.solvers.numeric_units`).
+
+A robot's object says its ``form`` (``readable`` or ``cse``); in the CSE form the
+quantities are carried by their temporaries alone (``"expanded": false``,
+:mod:`robodyn.solvers.compact_results`) unless ``expand=True`` adds the full expressions.
 """
 
 from __future__ import annotations
@@ -83,9 +87,15 @@ def _where(path: tuple) -> str:
     return text
 
 
-def solution_to_data(solution: Solution) -> dict[str, Any]:
-    """The JSON object of ``robodyn solve --format json``."""
+def solution_to_data(solution: Solution, *, expand: bool = False) -> dict[str, Any]:
+    """The JSON object of ``robodyn solve --format json`` (``--expand``: ``expand=True``)."""
+    from robodyn.solvers.compact_results import compact_numeric, compact_results, is_cse
+
     exercise = solution.exercise
+    cse = is_cse(solution)
+    compact = cse and not expand
+    results = compact_results(solution) if compact else dict(solution.results)
+    numeric = compact_numeric(solution) if compact else dict(solution.numeric)
     data: dict[str, Any] = {"id": exercise.id, "kind": exercise.kind}
     if isinstance(exercise.problem, RobotProblem):
         data["joints"] = [
@@ -93,11 +103,16 @@ def solution_to_data(solution: Solution) -> dict[str, Any]:
             for link in exercise.problem.robot.links
         ]
     try:
-        data["results"] = _value(dict(solution.results), False, ("results",))
-        data["numeric"] = _value(dict(solution.numeric), True, ("numeric",))
+        data["results"] = _value(results, False, ("results",))
+        data["numeric"] = _value(numeric, True, ("numeric",))
+        # the units of every quantity, compact or not (numeric.cse's outputs have them)
         data["numeric_units"] = numeric_units(exercise, solution.numeric)
     except _NotFinite as error:
         raise ExerciseError("values", f"the numeric result {_where(error.path)} is not finite "
                                       "(it overflows a double)", file=str(exercise.source) if exercise.source else None,
                             hint="use smaller values, or units that keep the numbers moderate") from None
+    if isinstance(exercise.problem, RobotProblem):
+        data["form"] = "cse" if cse else "readable"
+        if cse:
+            data["expanded"] = not compact
     return data

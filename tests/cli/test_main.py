@@ -78,7 +78,7 @@ def test_form_cse_shows_temporaries_then_results_and_json_carries_them():
     assert "t₁ = " in text.stdout and "τ₁ = " in text.stdout and "M₁₁ = " in text.stdout
     data = json.loads(runner.invoke(app, ["solve", path, "--form", "cse", "--format", "json"]).stdout)
     temporaries = data["results"]["cse"]["tau"]["temporaries"]
-    assert temporaries[0][0] == "t1" and len(data["results"]["tau"]) == 3
+    assert temporaries[0][0] == "t1" and "tau" not in data["results"]     # compact (no --expand)
     readable = json.loads(runner.invoke(app, ["solve", path, "--format", "json"]).stdout)
     assert "cse" not in readable["results"]
 
