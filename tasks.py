@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Set up robodyn in a local virtual environment and run its two jobs.
 
-    python3 tasks.py main   # create .venv, install, solve and render Unit 05 into out/
+    python3 tasks.py main   # create .venv, install, solve Unit 05 once, render its 8 documents into out/
     python3 tasks.py test   # create .venv, install with test extras, run the whole test suite
 
 Only the standard library is used here, so a fresh machine with Python >= 3.11 suffices.
@@ -48,20 +48,21 @@ def ensure_venv(extras: str) -> None:
 
 
 def main_job() -> int:
-    """Solve and render the Unit 05 set: HTML and Markdown always, PDF when TeX is present."""
+    """Solve the Unit 05 set once and render it: HTML, Markdown and LaTeX in Spanish and
+    English, and both PDFs when TeX is present (each PDF compiled from its LaTeX document),
+    all by one ``robodyn render`` process."""
     ensure_venv("")
     robodyn = BIN / "robodyn"
     OUT.mkdir(exist_ok=True)
-    for lang in ("es", "en"):
-        title = ("--title", TITLES[lang])
-        run(robodyn, "render", UNIT, "--format", "html", "--lang", lang, *title, "-o", OUT / f"unidad05-{lang}.html")
-        run(robodyn, "render", UNIT, "--format", "md", "--lang", lang, *title, "-o", OUT / f"unidad05-{lang}" / "unidad05.md")
-        run(robodyn, "render", UNIT, "--format", "tex", "--lang", lang, *title, "-o", OUT / f"unidad05-{lang}-tex" / "unidad05.tex")
-    if shutil.which("latexmk") or shutil.which("pdflatex"):
-        for lang in ("es", "en"):
-            run(robodyn, "render", UNIT, "--format", "pdf", "--lang", lang, "--title", TITLES[lang],
-                "-o", OUT / f"unidad05-{lang}.pdf")
-    else:
+    outputs = [OUT / "unidad05-{lang}.html", OUT / "unidad05-{lang}" / "unidad05.md",
+               OUT / "unidad05-{lang}-tex" / "unidad05.tex"]
+    tex = shutil.which("pdflatex")
+    if tex:
+        outputs.append(OUT / "unidad05-{lang}.pdf")
+    titles = [arg for lang in ("es", "en") for arg in ("--title", TITLES[lang])]
+    run(robodyn, "render", UNIT, "--lang", "es,en", *titles,
+        *(arg for path in outputs for arg in ("-o", path)))
+    if not tex:
         print("note: no TeX engine found, so no PDF was made. Install one with\n"
               "  sudo apt-get install texlive-latex-base texlive-latex-recommended "
               "texlive-latex-extra texlive-lang-spanish latexmk lmodern\n"

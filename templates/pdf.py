@@ -29,6 +29,7 @@ import re
 import shutil
 import signal
 import subprocess
+import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -36,7 +37,7 @@ from pathlib import Path
 from robodyn.solvers.errors import ExerciseError, OutputError
 from robodyn.templates.tex_safety import untypeset_character
 
-__all__ = ["compile_pdf", "build_pdf", "PdfBuild", "tex_engine", "overfull_boxes", "check_typesettable",
+__all__ = ["compile_pdf", "build_pdf", "pdf_of_tex_document", "PdfBuild", "tex_engine", "overfull_boxes", "check_typesettable",
            "INSTALL_HINT", "TEX_TIME_LIMIT", "MAX_PASSES"]
 
 INSTALL_HINT = ("install a TeX distribution: `apt-get install texlive-latex-base "
@@ -50,6 +51,7 @@ MAX_PASSES = 4
 _ERROR_LINE = re.compile(r"^l\.(\d+)", re.M)
 _PASS_OUTPUTS = (".toc", ".lof", ".lot", ".out")    # written by one pass, read by the next
 _AUX_REFERENCE = re.compile(r"^\\(?:newlabel|bibcite|contentsline|@writefile)\b.*$", re.M)
+_FIGURE = re.compile(r"\\includegraphics(?:\[[^\]]*\])?\{([^{}]+)\}")
 _CONTENTS_ENTRY = re.compile(r"^\\addcontentsline\{toc\}\{(\w+)\}\{(.*)\}[ \t]*$", re.M)
 
 
@@ -149,6 +151,21 @@ def build_pdf(source: Path, *, time_limit: float = TEX_TIME_LIMIT) -> PdfBuild:
     if not pdf.exists():
         raise OutputError(f"LaTeX produced no PDF for {source.name}")
     return PdfBuild(pdf, passes)
+
+
+def pdf_of_tex_document(source: Path, *, time_limit: float = TEX_TIME_LIMIT) -> bytes:
+    """The PDF of a LaTeX document robodyn wrote (``render --format tex -o``), compiled in a
+    private copy of it and of the figures beside it that it includes, so the document's
+    folder gets no .aux or .log and the document is rendered once for both outputs."""
+    text = source.read_text(encoding="utf-8")
+    with tempfile.TemporaryDirectory(prefix="robodyn-pdf-") as work:
+        copy = Path(work) / "document.tex"
+        copy.write_text(text, encoding="utf-8")
+        for name in set(_FIGURE.findall(text)):
+            figure = source.parent / name
+            if Path(name).name == name and figure.is_file():   # only files beside it
+                shutil.copyfile(figure, Path(work) / name)
+        return compile_pdf(copy, time_limit=time_limit).read_bytes()
 
 
 def _pass_state(source: Path) -> tuple:
