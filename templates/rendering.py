@@ -25,7 +25,6 @@ from robodyn.solvers.errors import OutputError
 from robodyn.templates.notation import latex, unicode_block
 from robodyn.solvers.output_files import bounded_name, write_atomic
 from robodyn.solvers.time_limit import stage
-from robodyn.templates import figures
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
 from robodyn.templates.inline import html_text, latex_to_unicode, md_text, one_line, plain_text, tex_text
@@ -208,6 +207,7 @@ def _caption(solution, lang: str) -> str:
 
 
 def _html_figure(solution, lang: str) -> dict | None:
+    from robodyn.templates import figures   # numpy and matplotlib: only for a figure
     svg = figures.figure_svg(solution)
     if svg is None:
         return None
@@ -221,6 +221,7 @@ def _file_figure(solution, lang: str, folder: Path, stem: str, fmt: str,
     ``used``: the names already written for this document; two ids with one safe name
     (``cone.a``, ``cone-a``) get ``-2``, ``-3``... so each exercise shows its own figure."""
     suffix = "pdf" if fmt == "tex" else "svg"
+    from robodyn.templates import figures   # numpy and matplotlib: only for a figure
     data = figures.figure_pdf(solution) if fmt == "tex" else figures.figure_svg(solution)
     if data is None:
         return None
