@@ -12,8 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
-from robodyn.solvers.exercise.figure_labels import REFERENCE, check_figure_labels
-from robodyn.templates import figures
+from robodyn.solvers.exercise.figure_labels import REFERENCE, check_figure_labels, has_figure
 
 __all__ = ["FigureNumbers", "figure_numbers", "with_figure_numbers"]
 
@@ -33,7 +32,7 @@ def figure_numbers(solutions: Sequence) -> FigureNumbers:
     check_figure_labels(s.exercise for s in solutions)
     numbers, labels, count = [], {}, 0
     for solution in solutions:
-        if not figures.has_figure(solution):
+        if not has_figure(solution.exercise):
             numbers.append(None)
             continue
         count += 1

@@ -24,7 +24,6 @@ from robodyn.solvers.errors import OutputError
 from robodyn.templates.notation import UnicodePrinter, latex
 from robodyn.solvers.output_files import bounded_name, write_atomic
 from robodyn.solvers.time_limit import stage
-from robodyn.templates import figures
 from robodyn.templates.figure_refs import FigureNumbers, figure_numbers, with_figure_numbers
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, entry_namer, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
@@ -298,6 +297,7 @@ def _text_figure(solution, lang: str, number: int | None) -> dict | None:
 def _html_figure(solution, lang: str, number: int | None) -> dict | None:
     if number is None:
         return None
+    from robodyn.templates import figures   # numpy and matplotlib: only for a figure
     svg = figures.figure_svg(solution)
     if svg is None:
         return None
@@ -313,6 +313,7 @@ def _file_figure(solution, lang: str, number: int | None, folder: Path, stem: st
     if number is None:
         return None
     suffix = "pdf" if fmt == "tex" else "svg"
+    from robodyn.templates import figures   # numpy and matplotlib: only for a figure
     data = figures.figure_pdf(solution) if fmt == "tex" else figures.figure_svg(solution)
     if data is None:
         return None

@@ -15,7 +15,7 @@ from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise import model as m
 from robodyn.solvers.exercise.field_reader import FieldReader, dotted
 
-__all__ = ["LABEL", "REFERENCE", "figure_name", "figure_references", "check_figure_labels"]
+__all__ = ["LABEL", "REFERENCE", "figure_name", "figure_references", "check_figure_labels", "has_figure"]
 
 LABEL = re.compile(r"[A-Za-z0-9_-]+")
 REFERENCE = re.compile(r"\{fig:([^{}]*)\}")
@@ -81,3 +81,8 @@ def _file(exercise: m.Exercise) -> str | None:
 
 def _where(exercise: m.Exercise) -> str:
     return f"{_file(exercise) or exercise.id}"
+
+
+def has_figure(exercise: m.Exercise) -> bool:
+    """Whether the exercise has a figure (body and robot exercises do)."""
+    return exercise.kind in ("body", "robot")

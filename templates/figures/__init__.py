@@ -14,6 +14,7 @@ import io
 
 import sympy as sp
 
+from robodyn.solvers.exercise.figure_labels import has_figure as exercise_has_figure
 from robodyn.solvers.figure_geometry import figure_scene
 from robodyn.templates.figures.drawing import draw_scene
 
@@ -26,7 +27,7 @@ _STYLE = {"svg.hashsalt": "robodyn", "svg.fonttype": "path", "pdf.fonttype": 3,
 
 def has_figure(solution) -> bool:
     """Whether the exercise has a figure (body and robot exercises do)."""
-    return solution.exercise.kind in ("body", "robot")
+    return exercise_has_figure(solution.exercise)
 
 
 def _dimension_text(expr) -> tuple[str, bool]:
