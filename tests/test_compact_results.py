@@ -11,6 +11,7 @@ from typer.testing import CliRunner
 
 from robodyn.cli.main import app
 from robodyn.solvers.exercise.loader import load_exercise
+from robodyn.solvers.expressions.parser import parse_expression
 from robodyn.solvers.serialize import solution_to_data
 from robodyn.solvers.solve import solve
 
@@ -38,15 +39,19 @@ units: {length: mm, torque: N*mm, force: N}
 """
 
 
+def _read(text: str):
+    return parse_expression(text, new_symbol=sp.Symbol)
+
+
 def _run_block(block: dict, point: dict[str, float]) -> list[float]:
     """Evaluate a JSON block (temporaries in order, then outputs) at ``point`` in floats.
-    Test code reading robodyn's own output: sympify is fine here, never on student text."""
+    The JSON's expressions are read with robodyn's own parser, as any reader of the contract may."""
     env = dict(point)
     for name, text in block["temporaries"]:
-        env[name] = float(sp.sympify(text).evalf(subs=env))
+        env[name] = float(_read(text).evalf(subs=env))
     flat = block["outputs"]
     flat = [x for row in flat for x in row] if flat and isinstance(flat[0], list) else flat
-    return [float(sp.sympify(text).evalf(subs=env)) for text in flat]
+    return [float(_read(text).evalf(subs=env)) for text in flat]
 
 
 def _flat(value) -> list:
@@ -83,7 +88,7 @@ def test_compact_numbers_in_units_equal_the_expanded_ones(tmp_path):
                  "d2_dot": rng.uniform(-2, 2), "q1_ddot": rng.uniform(-2, 2), "d2_ddot": rng.uniform(-2, 2)}
         for quantity in ("tau", "M", "C", "G"):
             got = _run_block(compact["numeric"]["cse"][quantity], point)
-            want = [float(sp.sympify(text).evalf(subs=point)) for text in _flat(expanded["numeric"][quantity])]
+            want = [float(_read(text).evalf(subs=point)) for text in _flat(expanded["numeric"][quantity])]
             assert all(math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-9) for a, b in zip(got, want)), quantity
     # N*mm: the torque of joint 1 is 1000 times its value in N*m, the force of joint 2 is not scaled
     tau_si = _run_block(_si_block(solution, "tau"), point)
