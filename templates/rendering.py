@@ -202,6 +202,8 @@ def _untrusted(text: str, fmt: str) -> Any:
         return md_text(text)
     if fmt == "html":
         return Markup(html_text(text, inline_mathml))
+    if fmt == "plain":     # text, to be wrapped by the caller
+        return plain_text(text)
     return wrap_prose(plain_text(text), text_columns())
 
 
@@ -291,7 +293,10 @@ def _caption(solution, lang: str, fmt: str, number: int) -> dict[str, Any]:
 
 def _text_figure(solution, lang: str, number: int | None) -> dict | None:
     """The terminal shows no picture, only the caption (so that a reference has its figure)."""
-    return None if number is None else _caption(solution, lang, "text", number)
+    if number is None:
+        return None
+    caption = _caption(solution, lang, "plain", number)   # wrapped as one line, brackets included
+    return {**caption, "line": wrap_prose(f"[{caption['word']} {number}. {caption['text']}]", text_columns())}
 
 
 def _html_figure(solution, lang: str, number: int | None) -> dict | None:

@@ -88,9 +88,10 @@ def test_a_robot_caption_names_its_convention():
         results: dict = {}
     Unsolved.exercise = exercise
     text = render_document([Unsolved()], "text", "en", with_solutions=False)
+    flowing = " ".join(text.split())       # the terminal wraps lines at its width
     assert "[Figure 1. Finding the dynamic equations with the EL equations. Denavit-Hartenberg " \
-           "frames, modified (Craig) convention.]" in text
-    assert "the robot shown in Figure 1 using" in text
+           "frames, modified (Craig) convention.]" in flowing
+    assert "the robot shown in Figure 1 using" in flowing
 
 
 @pytest.mark.skipif(pdf_module.tex_engine() is None or not shutil.which("pdftotext"),
