@@ -39,8 +39,11 @@ units: {length: mm, torque: N*mm, force: N}
 """
 
 
-def _read(text: str):
-    return parse_expression(text, new_symbol=sp.Symbol)
+def _read(value):
+    """A JSON entry: a number, or an expression read by robodyn's own parser."""
+    if isinstance(value, (int, float)):
+        return sp.Float(value)
+    return parse_expression(value, new_symbol=sp.Symbol)
 
 
 def _run_block(block: dict, point: dict[str, float]) -> list[float]:
