@@ -20,7 +20,7 @@ import io
 
 from robodyn.solvers.checking.answer_records import CONTROL, AnswerItem, FileError, StudentAnswers, control_message
 
-__all__ = ["read_csv_answers", "add_row", "grouped_items", "CSV_COLUMNS"]
+__all__ = ["read_csv_answers", "csv_rows", "add_row", "grouped_items", "CSV_COLUMNS"]
 
 CSV_COLUMNS = ("student_id", "student_name", "exercise", "item", "answer")
 
@@ -47,17 +47,7 @@ def read_csv_answers(text: str, name: str, cell_chars: int, file_bytes: int,
     email_at = columns.index("email") if "email" in columns else None
     students: dict[str, dict] = {}
     errors: list[FileError] = []
-    while True:
-        before = reader.line_num
-        try:
-            row = next(reader)
-        except StopIteration:
-            break
-        except csv.Error as error:
-            errors.append(FileError(name, reader.line_num, f"CSV error: {error}"))
-            if reader.line_num == before:   # no progress: the rest cannot be split
-                break
-            continue
+    for row in csv_rows(reader, name, errors):
         try:
             problem = add_row(row, reader.line_num, columns, index, students, cell_chars)
         except Exception as error:  # noqa: BLE001 - one row's failure is that row's
@@ -69,6 +59,21 @@ def read_csv_answers(text: str, name: str, cell_chars: int, file_bytes: int,
                              email=record.get("email", ""))
               for student_id, record in students.items()]
     return result, errors
+
+
+def csv_rows(reader, name: str, errors: list[FileError]):
+    """The rows of ``reader`` (a csv.reader); a row the csv module cannot split is a
+    FileError in ``errors`` at its line, and reading goes on (unless it cannot move on)."""
+    while True:
+        before = reader.line_num
+        try:
+            yield next(reader)
+        except StopIteration:
+            return
+        except csv.Error as error:
+            errors.append(FileError(name, reader.line_num, f"CSV error: {error}"))
+            if reader.line_num == before:   # no progress: the rest cannot be split
+                return
 
 
 def _keep_email(row: list[str], at: int | None, index: dict[str, int], students: dict[str, dict],

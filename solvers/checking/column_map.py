@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from robodyn.solvers.checking.answer_records import CONTROL, FileError, StudentAnswers, control_message
-from robodyn.solvers.checking.answers_csv import CSV_COLUMNS, add_row, grouped_items
+from robodyn.solvers.checking.answers_csv import CSV_COLUMNS, add_row, csv_rows, grouped_items
 from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise.field_reader import FieldReader
 from robodyn.solvers.exercise.yaml_source import read_yaml
@@ -169,17 +169,7 @@ def read_mapped_csv(text: str, name: str, column_map: ColumnMap, cell_chars: int
     emails: dict[str, str] = {}
     errors: list[FileError] = []
     long_index = {column: n for n, column in enumerate(CSV_COLUMNS)}
-    while True:
-        before = reader.line_num
-        try:
-            row = next(reader)
-        except StopIteration:
-            break
-        except csv.Error as error:
-            errors.append(FileError(name, reader.line_num, f"CSV error: {error}"))
-            if reader.line_num == before:   # no progress: the rest cannot be split
-                break
-            continue
+    for row in csv_rows(reader, name, errors):
         try:
             errors += _add_mapped_row(row, reader.line_num, len(header), index, column_map, students,
                                       emails, long_index, cell_chars, name)
