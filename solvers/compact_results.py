@@ -30,7 +30,8 @@ def is_cse(solution: Solution) -> bool:
 def compact_results(solution: Solution) -> dict[str, Any]:
     """``results`` without the quantities that ``results["cse"]`` already carries."""
     blocks = solution.results["cse"]
-    return {key: value for key, value in solution.results.items() if key not in blocks}
+    results = solution.results   # by key: reading a block's quantity would expand it
+    return {key: results[key] for key in results if key not in blocks}
 
 
 def compact_numeric(solution: Solution) -> dict[str, Any]:
@@ -38,12 +39,12 @@ def compact_numeric(solution: Solution) -> dict[str, Any]:
     already small) it is unchanged; with ``values`` alone the quantities come back as
     ``numeric["cse"]``: the temporaries with the values put in, the outputs in units."""
     blocks = solution.results["cse"]
-    numeric = dict(solution.numeric)
+    numeric = solution.numeric   # read by key only: its quantities may expand on reading
     problem = solution.exercise.problem
     if not numeric or getattr(problem, "state", None) is not None:
-        return numeric
+        return dict(numeric)
     named = {getattr(k, "name", str(k)): v for k, v in problem.values.items()}
-    compact = {key: value for key, value in numeric.items() if key not in blocks}
+    compact = {key: numeric[key] for key in numeric if key not in blocks}
     compact["cse"] = {quantity: _with_values(solution.exercise, quantity, block, named)
                       for quantity, block in blocks.items() if quantity in numeric}
     return compact

@@ -13,6 +13,7 @@ converts a robot's SI numbers into the exercise's units (a body's solver does it
 
 from __future__ import annotations
 
+import functools
 from typing import Any, Mapping
 
 import sympy as sp
@@ -69,8 +70,9 @@ def numeric_kinds(exercise, numeric: Mapping[str, Any]) -> dict[str, Any]:
         return {key: _BODY_KINDS[key] for key in numeric if key in _BODY_KINDS}
     if isinstance(problem, RobotProblem):
         joints = tuple(link.joint for link in problem.robot.links)
-        for key, value in numeric.items():
-            kind = _robot_kind(key, value, joints)
+        for key in numeric:   # the value only for keys whose kind depends on it (no expanding)
+            known = key in _LIKE_TAU or key in _LIKE_M or key in _LIKE_C or key in _ENERGIES
+            kind = _robot_kind(key, None if known else numeric[key], joints)
             if kind is not None:
                 kinds[key] = kind
     return kinds
@@ -109,10 +111,18 @@ def robot_in_units(exercise, numeric: Mapping[str, Any]) -> dict[str, Any]:
     """A robot's numeric results (SI) expressed in its ``units:``; unchanged without them."""
     units = dict(exercise.problem.units)
     kinds = numeric_kinds(exercise, numeric)
+    lazy = hasattr(numeric, "mapped")   # results expanded on reading: keep them so
     if not units or all(unit_factor(kind, units) == 1 for kind in _flat(kinds.values())):
-        return dict(numeric)
+        return numeric if lazy else dict(numeric)
+    if lazy:
+        return numeric.mapped(functools.partial(_key_in_units, exercise))
     return {key: _divide(value, kinds[key], units) if key in kinds else value
             for key, value in numeric.items()}
+
+
+def _key_in_units(exercise, key: str, value: Any) -> Any:
+    """One numeric result in the exercise's units (for results converted on reading)."""
+    return robot_in_units(exercise, {key: value})[key]
 
 
 def _flat(kinds) -> set[str]:

@@ -30,6 +30,8 @@ __all__ = ["Step", "Note", "Solution", "section"]
 
 
 def _frozen(mapping: Mapping[str, Any] | None) -> Mapping[str, Any]:
+    if getattr(mapping, "is_read_only", False):   # e.g. results computed on first reading
+        return mapping
     return MappingProxyType(dict(mapping or {}))
 
 

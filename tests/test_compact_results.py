@@ -39,7 +39,10 @@ units: {length: mm, torque: N*mm, force: N}
 """
 
 
-def _read(text: str):
+def _read(text):
+    """An entry of the JSON: a number (a result whose every entry is a number) or an expression."""
+    if isinstance(text, (int, float)):
+        return sp.Float(text)
     return parse_expression(text, new_symbol=sp.Symbol)
 
 

@@ -188,12 +188,12 @@ def _solve_cse(exercise: Exercise, robot, wanted: Wanted) -> Solution:
         steps += kinematics_steps(robot, kin, jacobians=False, detailed=False)
         results.update(_kinematics_results(kin, kinematics=True, jacobians=False))
     problem = exercise.problem
-    dynamic, dynamic_steps, notes, numeric = cse_results(robot, problem.values,
+    # the tool wrench's torques are a CSE block of their own, made by cse_results
+    extra = _extra_terms(robot, None) if wanted.tau else {}
+    results, dynamic_steps, notes, numeric = cse_results(robot, problem.values,
                                                          tau=wanted.dynamics,
-                                                         matrices=wanted.matrices)
-    results.update(dynamic)
-    if wanted.tau:
-        results.update(_extra_terms(robot, dynamic.get("tool_wrench_torque")))
+                                                         matrices=wanted.matrices,
+                                                         before=results, after=extra)
     numeric_steps = []
     if problem.state is not None:
         named = state_mapping(robot, problem.values, problem.state)

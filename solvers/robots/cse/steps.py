@@ -1,15 +1,19 @@
 """The CSE form of a robot's dynamic model, for robots too big to read expanded.
 
 In: a robot exercise. Out: the results ``tau``, ``M``, ``C`` (Christoffel), ``G`` (gravity
-alone), ``tool_wrench_torque`` (J_eᵀ w, with a tool wrench) (nested expressions, exact), ``cse`` ({quantity: {"temporaries": [(name, expr)], "outputs": matrix}})
-and the steps that show the temporaries, then the outputs, as SYMORO and SymPyBotics print
-them. The model comes from :func:`robodyn.solvers.robots.cse.model.fast_model`.
+alone), ``tool_wrench_torque`` (J_eᵀ w, with a tool wrench) (nested expressions, exact), ``cse``
+({quantity: {"temporaries": [(name, expr)], "outputs": matrix}}) and the steps that show the
+temporaries, then the outputs, as SYMORO and SymPyBotics print them. The model comes from
+:func:`robodyn.solvers.robots.cse.model.fast_model`, built once: the expanded quantities and
+the numbers with ``values`` are :class:`~robodyn.solvers.robots.cse.lazy.LazyResults`, made
+from the blocks only when read (the compact JSON reads none of them).
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
+from robodyn.solvers.robots.cse.lazy import LazyResults
 from robodyn.solvers.robots.cse.program import CSEBlock
 from robodyn.solvers.robots.cse.model import fast_model
 from robodyn.solvers.exercise.model import Robot
@@ -21,28 +25,29 @@ __all__ = ["QUANTITIES", "cse_results"]
 QUANTITIES = ("tau", "M", "C", "G")
 
 
-def cse_results(robot: Robot, values, tau: bool, matrices: bool
-                ) -> tuple[dict, list[Step], list[Note], dict]:
-    """(results, steps, notes, numeric) of the CSE form: τ if ``tau``, M, C, G if ``matrices``."""
+def cse_results(robot: Robot, values, tau: bool, matrices: bool, before=None, after=None
+                ) -> tuple[LazyResults, list[Step], list[Note], LazyResults]:
+    """(results, steps, notes, numeric) of the CSE form: τ if ``tau``, M, C, G if ``matrices``.
+
+    ``before`` and ``after`` (results already made: kinematics; the drive train's terms) go
+    into ``results`` as they are, before the quantities and after ``cse``."""
     quantities = [q for q in QUANTITIES if (tau if q == "tau" else matrices)]
     if robot.has_wrench and (tau or matrices):
         quantities.append("tool_wrench_torque")
     symbolic = fast_model(robot)
-    results: dict = {}
+    blocks: dict[str, CSEBlock] = {}
     steps: list[Step] = [section("fast.cse")]
     cse: dict = {}
     taken = {symbol.name for symbol in robot_symbols(robot)}
     for quantity in quantities:
-        block = _renamed(getattr(symbolic, quantity), taken)
-        results[quantity] = block.expanded()
+        block = blocks[quantity] = _renamed(getattr(symbolic, quantity), taken)
         cse[quantity] = {"temporaries": list(block.assignments), "outputs": block.outputs}
         steps.append(Step(f"fast.block.{quantity}", labels={"quantity": quantity},
                           data={"assignments": tuple(block.assignments), "outputs": block.outputs}))
-    results["cse"] = cse
-    numeric: dict = {}
-    if values:
-        baked = fast_model(robot, values)
-        numeric = {quantity: getattr(baked, quantity).expanded() for quantity in quantities}
+    before, after = dict(before or {}), dict(after or {})
+    order = [*before, *blocks, "cse", *after]
+    results = LazyResults({**before, "cse": cse, **after}, blocks, order=order)
+    numeric = LazyResults({}, blocks if values else {}, values)
     return results, steps, [Note("note.cse_form")], numeric
 
 
