@@ -65,9 +65,11 @@ def _check_python_names(names: Names) -> None:
                               "give it a value in 'values' or rename it")
 
 
-# States per kernel call: the live temporaries of one chunk (32 kB arrays) stay in L2 cache,
-# and the per-call cost of each NumPy operation is spread over enough states.
-CHUNK = 4096
+# States per kernel call: the live temporaries of one chunk (64 kB arrays) stay in L2 cache,
+# and the per-call cost of each NumPy operation is spread over enough states (Puma τ, 10^5
+# states: 4096 -> 21 ms, 8192 -> 19 ms, 16384 -> 22 ms, 32768 -> 32 ms on a 2-core machine
+# with 2 MiB of L2 cache per core).
+CHUNK = 8192
 
 _PYTHON_PRELUDE = [
     "def _one_state(arrays, params):",
