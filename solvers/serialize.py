@@ -40,28 +40,36 @@ def expression_text(expr: sp.Basic) -> str:
     return sp.sstr(expr, order="none")
 
 
-def _value(value: Any, numeric: bool, path: tuple) -> Any:
+def _value(value: Any, numeric: bool, path: tuple, printed: dict | None = None) -> Any:
+    """``value`` as JSON data. ``printed`` ({id: (expression, text)}) keeps the text of each
+    expression object already written: the compact JSON has most temporaries twice, in
+    ``results.cse`` and, where no value entered them, the very same objects in ``numeric.cse``."""
+    printed = {} if printed is None else printed
     if isinstance(value, bool):
         return value
     if isinstance(value, dict) or hasattr(value, "items"):
-        return {str(k): _value(v, numeric, path + (str(k),)) for k, v in value.items()}
+        return {str(k): _value(v, numeric, path + (str(k),), printed) for k, v in value.items()}
     if isinstance(value, Text):
         return {"es": value.es, "en": value.en}
     if isinstance(value, sp.MatrixBase):
         numeric = numeric and all(_is_number(entry) for entry in value)
         if value.shape[1] == 1:
-            return [_value(v, numeric, path + (i,)) for i, v in enumerate(value)]
-        return [[_value(v, numeric, path + (i, j)) for j, v in enumerate(value.row(i))]
+            return [_value(v, numeric, path + (i,), printed) for i, v in enumerate(value)]
+        return [[_value(v, numeric, path + (i, j), printed) for j, v in enumerate(value.row(i))]
                 for i in range(value.rows)]
     if isinstance(value, (list, tuple)):
         numeric = numeric and all(_is_number(entry) for entry in value)
-        return [_value(v, numeric, path + (i,)) for i, v in enumerate(value)]
+        return [_value(v, numeric, path + (i,), printed) for i, v in enumerate(value)]
     if numeric and isinstance(value, sp.Basic) and value.is_number:
         # 17 digits (60 bits) then float(): the double nearest the value, not a 15-digit one
         number = complex(value.evalf(17)) if not value.is_real else float(value.evalf(17))
         return _finite(number, path)
     if isinstance(value, sp.Basic):
-        return expression_text(value)
+        # by identity, never by ==: sympy has 2*x == 2.0*x, which print differently
+        known = printed.get(id(value))
+        if known is None or known[0] is not value:
+            known = printed[id(value)] = (value, expression_text(value))
+        return known[1]
     if isinstance(value, (float, complex)):
         return _finite(value, path)
     return value
@@ -103,8 +111,9 @@ def solution_to_data(solution: Solution, *, expand: bool = False) -> dict[str, A
             for link in exercise.problem.robot.links
         ]
     try:
-        data["results"] = _value(results, False, ("results",))
-        data["numeric"] = _value(numeric, True, ("numeric",))
+        printed: dict = {}
+        data["results"] = _value(results, False, ("results",), printed)
+        data["numeric"] = _value(numeric, True, ("numeric",), printed)
         # the units of every quantity, compact or not (numeric.cse's outputs have them)
         data["numeric_units"] = numeric_units(exercise, solution.numeric)
     except _NotFinite as error:
