@@ -65,9 +65,11 @@ def _check_python_names(names: Names) -> None:
                               "give it a value in 'values' or rename it")
 
 
-# States per kernel call: the live temporaries of one chunk (32 kB arrays) stay in L2 cache,
-# and the per-call cost of each NumPy operation is spread over enough states.
-CHUNK = 4096
+# States per kernel call: the live temporaries of one chunk (64 kB arrays) stay in L2 cache,
+# and the per-call cost of each NumPy operation is spread over enough states (Puma τ, 10^5
+# states: 4096 -> 21 ms, 8192 -> 19 ms, 16384 -> 22 ms, 32768 -> 32 ms on a 2-core machine
+# with 2 MiB of L2 cache per core).
+CHUNK = 8192
 
 _PYTHON_PRELUDE = [
     "def _one_state(arrays, params):",
@@ -90,33 +92,39 @@ _PYTHON_PRELUDE = [
     "",
     "",
     "def _inputs(*arrays):",
-    "    \"\"\"Arrays (N,) or (B, N) -> joint-first (N, count) arrays, the batch shape.\"\"\"",
+    "    \"\"\"Arrays (N,) or (B, N) -> state-first (count, N) arrays (views where they can be),",
+    "    and the batch shape.\"\"\"",
     "    arrays = [numpy.asarray(a, dtype=float) for a in arrays]",
     "    for a in arrays:",
     "        if a.ndim not in (1, 2) or a.shape[-1] != N:",
     "            raise ValueError(f'expected shape ({N},) or (B, {N}), got {a.shape}')",
     "    batch = numpy.broadcast_shapes(*(a.shape[:-1] for a in arrays))",
-    "    # Joint index first: each q[i] is then one contiguous array over the states.",
-    "    return [numpy.ascontiguousarray(numpy.broadcast_to(a, batch + (N,)).reshape(-1, N).T)",
-    "            for a in arrays], batch",
+    "    return [numpy.broadcast_to(a, batch + (N,)).reshape(-1, N) for a in arrays], batch",
     "",
     "",
     "def _run(kernel, inputs, batch, shape, params):",
-    "    \"\"\"``kernel`` over chunks of CHUNK states; the result shaped batch + shape.\"\"\"",
-    "    count = inputs[0].shape[1]",
-    "    out = numpy.zeros(shape + (count,))",
+    "    \"\"\"``kernel`` over chunks of CHUNK states; the result shaped batch + shape.",
+    "    Each chunk is turned joint-first (each q[i] one contiguous array over its states) and",
+    "    the kernel writes into one reused buffer, so the transposes on the way in and out",
+    "    stay in cache and no array of the whole batch is made but the result.\"\"\"",
+    "    count = inputs[0].shape[0]",
     "    scalars = all(numpy.ndim(p) == 0 for p in params)",
     "    if count == 1 and scalars:",
     "        # One state: plain floats, far cheaper than NumPy operations on 1-element arrays.",
-    "        kernel(*(a[:, 0].tolist() for a in inputs), out[..., 0], *(float(p) for p in params))",
+    "        out = numpy.zeros(shape + (1,))",
+    "        kernel(*(a[0].tolist() for a in inputs), out[..., 0], *(float(p) for p in params))",
     "        return out[..., 0].reshape(batch + shape)",
     "    # Array-valued parameters broadcast against the whole batch: one call then.",
-    "    step = CHUNK if scalars else count",
+    "    step = CHUNK if scalars else max(count, 1)",
+    "    result = numpy.empty((count,) + shape)",
+    "    buffer = numpy.zeros(shape + (min(step, count),))   # entries never written stay 0",
     "    for start in range(0, count, step):",
     "        part = slice(start, start + step)",
-    "        kernel(*(a[:, part] for a in inputs), out[..., part], *params)",
-    "    out = numpy.moveaxis(out, -1, 0)",
-    "    return numpy.ascontiguousarray(out.reshape(batch + shape))",
+    "        width = min(step, count - start)",
+    "        chunk = buffer if width == buffer.shape[-1] else numpy.zeros(shape + (width,))",
+    "        kernel(*(numpy.ascontiguousarray(a[part].T) for a in inputs), chunk, *params)",
+    "        result[part] = numpy.moveaxis(chunk, -1, 0)",
+    "    return result.reshape(batch + shape)",
 ]
 
 
