@@ -17,6 +17,7 @@ import sympy as sp
 from robodyn.solvers.exercise.figure_labels import has_figure as exercise_has_figure
 from robodyn.solvers.figure_geometry import figure_scene
 from robodyn.templates.figures.drawing import draw_scene
+from robodyn.templates.figures.mathtext_cache import share_parses
 
 __all__ = ["figure_svg", "figure_pdf", "data_uri", "has_figure", "draw_figure"]
 
@@ -34,6 +35,7 @@ def _dimension_text(expr) -> tuple[str, bool]:
     """A dimension's label: the expression as mathtext (robodyn writes it), else as text."""
     from matplotlib.mathtext import MathTextParser
     from robodyn.templates.notation import latex
+    share_parses()
     text = "$%s$" % latex(expr)
     try:
         MathTextParser("path").parse(text)
@@ -50,6 +52,7 @@ def draw_figure(solution):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    share_parses()
     with matplotlib.rc_context(_STYLE):
         figure = plt.figure()
         draw_scene(figure, scene, _dimension_text)
