@@ -10,8 +10,9 @@ checked by the roster reader, and checked again here).
 
 PDF: every sheet goes into ONE LaTeX document (each starts on a new page and announces its
 first page in the log, ``ROBODYN-SHEET:<n>:<page>``), typeset once, then split per student
-with poppler's ``pdfseparate``/``pdfunite``: one TeX run for the class instead of one per
-student. The key is a second document. Figures are drawn at each student's numbers, once per
+(:mod:`.pdf_split`: each student's pages and the objects they use, fonts once; poppler's
+``pdfseparate``/``pdfunite`` for a PDF of another form): one TeX run for the class instead
+of one per student. The key is a second document. Figures are drawn at each student's numbers, once per
 distinct set of the numbers a figure depends on (a robot's lengths, a body's sizes), by
 forked worker processes, one per processor (matplotlib's 3-D drawing is what costs here).
 """
@@ -37,6 +38,7 @@ from robodyn.templates import figures
 from robodyn.templates.messages import catalog
 from robodyn.templates.inline import tex_text
 from robodyn.templates.figure_refs import figure_numbers
+from robodyn.templates.pdf_split import PdfPages, UnsupportedPdf
 from robodyn.templates.rendering import _caption, _environment, _exercise_context, _html_figure
 
 __all__ = ["write_sheets", "SHEET_FORMATS", "KEY_FORMATS"]
@@ -218,10 +220,10 @@ def _figure_file(solution, lang: str, names: dict, number: int | None) -> dict |
     return None if name is None or number is None else {"src": name, **_caption(solution, lang, "tex", number)}
 
 
-def _tex_document(env, lang, sheets, table=None, shared=None) -> str:
+def _tex_document(env, lang, sheets, table=None, shared=None, split=False) -> str:
     _, document = _words(lang)
     return env.get_template("sheets.tex").render(babel=document["babel"], sheets=sheets, table=table,
-                                                 shared=shared)
+                                                 shared=shared, split=split)
 
 
 def _pdf(out, variants, lang, key_format, protect, progress) -> list[Path]:
@@ -253,7 +255,7 @@ def _pdf(out, variants, lang, key_format, protect, progress) -> list[Path]:
             if progress:
                 progress(index + 1, total + 2)
         source = work / "sheets.tex"
-        source.write_text(_tex_document(env, lang, sheets), encoding="utf-8")
+        source.write_text(_tex_document(env, lang, sheets, split=True), encoding="utf-8")
         with stage("typesetting the sheets"):
             pdf = compile_pdf(source)
         written = _split(pdf, source.with_suffix(".log"), variants, out, protect, work)
@@ -281,23 +283,43 @@ def _pdf(out, variants, lang, key_format, protect, progress) -> list[Path]:
     return written
 
 
-def _split(pdf: Path, log: Path, variants, out: Path, protect, work: Path) -> list[Path]:
-    """One PDF per student from the class's document, by the page marks in the TeX log."""
-    if not (shutil.which("pdfseparate") and shutil.which("pdfunite")):
-        raise OutputError("splitting the sheets needs poppler's pdfseparate and pdfunite "
-                          "(apt-get install poppler-utils)")
+def _page_ranges(log: Path, variants) -> list[tuple[int, int]]:
+    """Each student's (first, last) page of the class's document, by the marks in the TeX log."""
     text = log.read_text(encoding="latin-1")
     starts = {int(n): int(page) for n, page in _PAGE_MARK.findall(text)}
     pages = _PAGES.search(text)
     count = int(pages.group(1)) if pages else None
     if count is None or len(starts) != len(variants.sheets):
         raise OutputError("the sheets' document did not mark every student's first page")
-    pieces = work / "pages"
-    pieces.mkdir()
     ranges = []
     for index in range(len(variants.sheets)):
         last = starts[index + 1] - 1 if index + 1 < len(variants.sheets) else count
         ranges.append((starts[index], last))
+    return ranges
+
+
+def _split(pdf: Path, log: Path, variants, out: Path, protect, work: Path) -> list[Path]:
+    """One PDF per student from the class's document: each student's pages with the objects
+    they use, copied once (:mod:`.pdf_split`); poppler's tools when the PDF is not of the
+    form that reads."""
+    ranges = _page_ranges(log, variants)
+    with stage("splitting the sheets"):
+        try:
+            document = PdfPages(pdf.read_bytes())
+        except UnsupportedPdf:
+            return _split_with_poppler(pdf, ranges, variants, out, protect, work)
+        return [write_atomic(out / f"{sheet.student.id}.pdf", document.extract(first, last), protect=protect)
+                for sheet, (first, last) in zip(variants.sheets, ranges)]
+
+
+def _split_with_poppler(pdf: Path, ranges, variants, out: Path, protect, work: Path) -> list[Path]:
+    """:func:`_split` by poppler's ``pdfseparate`` and ``pdfunite`` (bigger files: each
+    page carries its fonts)."""
+    if not (shutil.which("pdfseparate") and shutil.which("pdfunite")):
+        raise OutputError("splitting the sheets needs poppler's pdfseparate and pdfunite "
+                          "(apt-get install poppler-utils)")
+    pieces = work / "pages"
+    pieces.mkdir()
 
     def unite(index: int) -> Path:
         first, last = ranges[index]
@@ -309,12 +331,11 @@ def _split(pdf: Path, log: Path, variants, out: Path, protect, work: Path) -> li
             subprocess.run(["pdfunite", *parts, str(target)], check=True, capture_output=True, timeout=120)
         return target
 
-    with stage("splitting the sheets"):
-        subprocess.run(["pdfseparate", str(pdf), str(pieces / "p-%d.pdf")], check=True,
-                       capture_output=True, timeout=300)
-        from concurrent.futures import ThreadPoolExecutor
-        import os
-        with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:   # the work is in pdfunite
-            united = list(pool.map(unite, range(len(variants.sheets))))
-        return [write_atomic(out / f"{sheet.student.id}.pdf", target.read_bytes(), protect=protect)
-                for sheet, target in zip(variants.sheets, united)]
+    subprocess.run(["pdfseparate", str(pdf), str(pieces / "p-%d.pdf")], check=True,
+                   capture_output=True, timeout=300)
+    from concurrent.futures import ThreadPoolExecutor
+    import os
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:   # the work is in pdfunite
+        united = list(pool.map(unite, range(len(variants.sheets))))
+    return [write_atomic(out / f"{sheet.student.id}.pdf", target.read_bytes(), protect=protect)
+            for sheet, target in zip(variants.sheets, united)]
