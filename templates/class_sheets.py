@@ -187,7 +187,11 @@ def _set_jobs(jobs: list) -> None:
 
 
 def _draw_figures(variants, work: Path) -> dict[tuple, str | None]:
-    """Every distinct figure of the class as ``work/figure-<n>.pdf``: {figure key: file name}."""
+    """Every distinct figure of the class as ``work/figure-<n>.pdf``: {figure key: file name}.
+
+    The first figure of each exercise is drawn here, before the workers fork: they inherit
+    matplotlib imported, its fonts loaded and every label's parsed mathtext
+    (:mod:`.figures.mathtext_cache`), instead of each paying for them again."""
     import multiprocessing
     import os
     distinct: dict[tuple, object] = {}
@@ -195,17 +199,26 @@ def _draw_figures(variants, work: Path) -> dict[tuple, str | None]:
         for solution in sheet.solutions:
             distinct.setdefault(_figure_key(solution), solution)
     keys, jobs = list(distinct), list(distinct.values())
+    drawn: list = [None] * len(jobs)
+    first_of_exercise: dict[str, int] = {}
+    for index, key in enumerate(keys):
+        first_of_exercise.setdefault(key[0], index)
+    for index in first_of_exercise.values():
+        drawn[index] = figures.figure_pdf(jobs[index])
+    rest = [index for index in range(len(jobs)) if index not in set(first_of_exercise.values())]
     cpus = os.cpu_count() or 1
-    if cpus > 1 and len(jobs) > 4 and "fork" in multiprocessing.get_all_start_methods():
+    if cpus > 1 and len(rest) > 4 and "fork" in multiprocessing.get_all_start_methods():
         from concurrent.futures import ProcessPoolExecutor
         global _figure_jobs
         _figure_jobs = jobs    # forked workers inherit the solutions: nothing is pickled on the way in
         with ProcessPoolExecutor(max_workers=cpus, mp_context=multiprocessing.get_context("fork"),
                                  initializer=_set_jobs, initargs=(jobs,)) as pool:
-            drawn = list(pool.map(_draw, range(len(jobs)), chunksize=max(1, len(jobs) // (4 * cpus))))
+            for index, data in zip(rest, pool.map(_draw, rest, chunksize=max(1, len(rest) // (4 * cpus)))):
+                drawn[index] = data
         _figure_jobs = []
     else:
-        drawn = [figures.figure_pdf(solution) for solution in jobs]
+        for index in rest:
+            drawn[index] = figures.figure_pdf(jobs[index])
     names: dict[tuple, str | None] = {}
     for number, (key, data) in enumerate(zip(keys, drawn), start=1):
         names[key] = None
