@@ -239,6 +239,24 @@ def _tex_document(env, lang, sheets, table=None, shared=None, split=False) -> st
                                                  shared=shared, split=split)
 
 
+def _key_document(env, exercise, variants, lang, key_format, keys) -> str:
+    """The key's LaTeX: the shared symbolic solutions and each student's section, or the table."""
+    words, _ = _words(lang)
+    table = _table(variants, lang, tex_text) if key_format == "table" else None
+    if table is not None:
+        table = {**table, "header": " & ".join(table["header"]),
+                 "rows": [" & ".join(row) for row in table["rows"]]}
+    shared = None
+    if key_format == "solutions":
+        shared_labels = figure_numbers(variants.symbolic).by_label
+        shared = {"title": tex_text(words["shared_title"]),
+                  "exercises": [exercise.render(_exercise_context(split_numeric(s)[0], "tex", lang,
+                                                                  with_solutions=True, figure=None,
+                                                                  by_label=shared_labels))
+                                for s in variants.symbolic]}
+    return _tex_document(env, lang, keys, table, shared)
+
+
 def _pdf(out, variants, lang, key_format, protect, progress) -> list[Path]:
     from robodyn.templates.pdf import compile_pdf
     words, _ = _words(lang)
@@ -269,27 +287,18 @@ def _pdf(out, variants, lang, key_format, protect, progress) -> list[Path]:
                 progress(index + 1, total + 2)
         source = work / "sheets.tex"
         source.write_text(_tex_document(env, lang, sheets, split=True), encoding="utf-8")
-        with stage("typesetting the sheets"):
-            pdf = compile_pdf(source)
+        from concurrent.futures import ThreadPoolExecutor
+        # the two TeX runs are one process each: the sheets' runs while the key is written
+        # and typeset (two processors busy instead of one)
+        with stage("typesetting the sheets and the key"), ThreadPoolExecutor(max_workers=1) as tex:
+            sheets_pdf = tex.submit(compile_pdf, source)
+            key_source = work / "key.tex"
+            key_source.write_text(_key_document(env, exercise, variants, lang, key_format, keys), encoding="utf-8")
+            key_pdf = compile_pdf(key_source)
+            pdf = sheets_pdf.result()
         written = _split(pdf, source.with_suffix(".log"), variants, out, protect, work)
         if progress:
             progress(total + 1, total + 2)
-        key_source = work / "key.tex"
-        table = _table(variants, lang, tex_text) if key_format == "table" else None
-        if table is not None:
-            table = {**table, "header": " & ".join(table["header"]),
-                     "rows": [" & ".join(row) for row in table["rows"]]}
-        shared = None
-        if key_format == "solutions":
-            shared_labels = figure_numbers(variants.symbolic).by_label
-            shared = {"title": tex_text(words["shared_title"]),
-                      "exercises": [exercise.render(_exercise_context(split_numeric(s)[0], "tex", lang,
-                                                                      with_solutions=True, figure=None,
-                                                                      by_label=shared_labels))
-                                    for s in variants.symbolic]}
-        key_source.write_text(_tex_document(env, lang, keys, table, shared), encoding="utf-8")
-        with stage("typesetting the key"):
-            key_pdf = compile_pdf(key_source)
         written.append(write_atomic(out / "key.pdf", key_pdf.read_bytes(), protect=protect))
         if progress:
             progress(total + 2, total + 2)
