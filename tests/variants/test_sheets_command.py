@@ -17,9 +17,9 @@ ROOT = Path(__file__).resolve().parents[2]
 EXERCISES = [str(ROOT / "exercises" / "variants" / "u05-e09-variants.yaml"),
              str(ROOT / "exercises" / "variants" / "u05-e10-variants.yaml")]
 runner = CliRunner()
-needs_tex = pytest.mark.skipif(not (shutil.which("pdflatex") and shutil.which("pdftotext")
-                                    and shutil.which("pdfseparate")),
-                               reason="needs pdflatex and poppler (pdftotext, pdfseparate)")
+SHEET_BYTES = 200_000       # robodyn splits these 2-page sheets to ~180 KB; poppler's pdfunite, ~218 KB
+needs_tex = pytest.mark.skipif(not (shutil.which("pdflatex") and shutil.which("pdftotext")),
+                               reason="needs pdflatex and poppler's pdftotext")
 
 
 def roster(folder: Path, text: str) -> Path:
@@ -54,6 +54,8 @@ def test_each_pdf_sheet_carries_its_students_numbers_and_the_key_every_students(
         assert f"R = {cone['R']}, h = {cone['h']}" in text             # the data line
         assert f"m3 = {table[student]['u05-e10v']['m3']}" in text.replace("m₃", "m3").replace("m 3", "m3")
         assert "Solución" not in text                                   # no solutions on a sheet
+        # split by robodyn: each object once (poppler's pdfunite gave every page its fonts)
+        assert (out / f"{student}.pdf").stat().st_size < SHEET_BYTES
     key = pdf_text(out / "key.pdf")
     assert "Solución" in key                                            # the worked solutions, once
     first, second = key.index("Lucía Fernández (A1)"), key.index("Tomás Köhler (B2)")
