@@ -35,5 +35,6 @@ def share_parses() -> None:
         return cached(self._output_type, s, dpi, prop, antialiased, load_glyph_flags)
 
     _parse_cached.robodyn_shared = True
+    _parse_cached.uncached = parse          # matplotlib's parse itself (for tests)
     _parse_cached.cache_info = cached.cache_info
     MathTextParser._parse_cached = _parse_cached
