@@ -203,9 +203,10 @@ def _draw_figures(variants, work: Path) -> dict[tuple, str | None]:
     first_of_exercise: dict[str, int] = {}
     for index, key in enumerate(keys):
         first_of_exercise.setdefault(key[0], index)
-    for index in first_of_exercise.values():
+    warmed = set(first_of_exercise.values())
+    for index in warmed:
         drawn[index] = figures.figure_pdf(jobs[index])
-    rest = [index for index in range(len(jobs)) if index not in set(first_of_exercise.values())]
+    rest = [index for index in range(len(jobs)) if index not in warmed]
     cpus = os.cpu_count() or 1
     if cpus > 1 and len(rest) > 4 and "fork" in multiprocessing.get_all_start_methods():
         from concurrent.futures import ProcessPoolExecutor
