@@ -12,6 +12,7 @@ from __future__ import annotations
 import functools
 import re
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any, Mapping
 
 import sympy as sp
@@ -100,7 +101,7 @@ class _Builder:
     namer: EntryNamer
     blocks: list[Block] = field(default_factory=list)
 
-    @property
+    @cached_property
     def printer(self) -> LatexPrinter:
         return LatexPrinter({"joint_indices": dict(self.joints)})
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import tempfile
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -74,7 +75,7 @@ class _Terminal:
     where: str
     named: dict = field(default_factory=dict)    # matrices shown by name, and their names
 
-    @property
+    @cached_property
     def printer(self) -> UnicodePrinter:
         return UnicodePrinter({"joint_indices": dict(self.joints)})
 
