@@ -12,6 +12,7 @@ Widths are estimated from the LaTeX text: commands count as the glyph they draw,
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass, field
 from itertools import product as cartesian
@@ -126,8 +127,11 @@ def _width(tokens: list[str]) -> float:
     return total
 
 
+@functools.lru_cache(maxsize=8192)
 def latex_width(tex: str) -> float:
-    r"""Estimated width of a LaTeX math string, in units (``latex_width("a + b") == 4``)."""
+    r"""Estimated width of a LaTeX math string, in units (``latex_width("a + b") == 4``).
+    Kept per string: the line breaker measures a form, then its pieces, then the lines
+    they join into, and the same pieces come again in the next form of a chain."""
     return _width(_TOKEN.findall(tex))
 
 

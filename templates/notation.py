@@ -16,8 +16,6 @@ derivative; a Greek name or a single leading letter is the base; the rest is the
 
 from __future__ import annotations
 
-import copy
-import math
 from typing import Mapping
 
 import sympy as sp
@@ -31,6 +29,7 @@ from sympy.printing.pretty.stringpict import prettyForm
 from robodyn.solvers.exercise.abbreviations import joint_indices
 from robodyn.solvers.expressions.greek import GREEK
 from robodyn.solvers.unevaluated import CrossProduct
+from robodyn.templates.printer_memo import LatexMemo, PrettyMemo, pretty_product
 from robodyn.templates.notation_rules import (
     factor_rank, positive_first, sign_absorbed, symbol_latex, symbol_parts, trig_subscript,
 )
@@ -41,20 +40,7 @@ __all__ = [
     "joint_indices", "unicode_block", "GREEK",
 ]
 
-class _OrderedTerms:
-    """The ordered terms of a sum, found once per sum and order (sympy sorts them anew on
-    every call, and a sum is ordered again by each line-breaking step that looks at it)."""
-
-    def _as_ordered_terms(self, expr, order=None):
-        order = order or self.order
-        key = (expr, order)
-        terms = self._ordered_terms.get(key)
-        if terms is None:
-            terms = self._ordered_terms[key] = tuple(super()._as_ordered_terms(expr, order))
-        return list(terms)
-
-
-class LatexPrinter(_OrderedTerms, _SympyLatexPrinter):
+class LatexPrinter(LatexMemo, _SympyLatexPrinter):
     """sympy's LaTeX printer with robodyn's notation.
 
     Settings: ``joint_indices={theta2: "2", ...}`` enables c_{i}/s_{ij}; matrices print as
@@ -70,48 +56,7 @@ class LatexPrinter(_OrderedTerms, _SympyLatexPrinter):
         super().__init__(settings)
         self._joints = dict(self._settings["joint_indices"])
         self._sum_terms: list[tuple] = []     # the terms of the sums being printed
-        # (expression, is it a term of the sum around it?) -> its LaTeX; see _print
-        self._memo: dict[tuple, str] = {}
-        self._ordered_terms: dict[tuple, tuple] = {}
-        self._keyed = None                    # the expression whose own print is keyed
-        self._consulted = math.inf            # the shallowest sum a product looked into
-
-    # -- one print per sub-expression ---------------------------------------------------
-    def _print(self, expr, **kwargs):
-        """Each sub-expression is printed once per printer: sympy expressions are immutable
-        and hashable, so the LaTeX of ``(expr, is it a term of the enclosing sum)`` is kept.
-        A print that looked at a sum *around* the expression (a product inside it asking
-        whether it is a term of that sum) depends on where it is printed and is not kept."""
-        if kwargs or not isinstance(expr, sp.Basic):
-            return super()._print(expr, **kwargs)
-        depth = len(self._sum_terms)
-        key = (expr, isinstance(expr, sp.Mul) and self._is_sum_term(expr))
-        try:
-            return self._memo[key]
-        except KeyError:
-            pass
-        except TypeError:       # an unhashable (mutable) matrix
-            return super()._print(expr)
-        saved = self._keyed, self._consulted
-        self._keyed, self._consulted = expr, math.inf
-        try:
-            tex = super()._print(expr)
-        finally:
-            shallowest = self._consulted
-            self._keyed, self._consulted = saved[0], min(saved[1], shallowest)
-        if shallowest > depth:
-            self._memo[key] = tex
-        return tex
-
-    def _is_sum_term(self, expr) -> bool:
-        return bool(self._sum_terms) and any(expr is term for term in self._sum_terms[-1])
-
-    def _sum_term_consulted(self, expr) -> bool:
-        """Whether the product ``expr`` is a term of the innermost sum being printed,
-        noting that the answer came from that sum (unless ``expr``'s own key holds it)."""
-        if expr is not self._keyed:
-            self._consulted = min(self._consulted, len(self._sum_terms))
-        return self._is_sum_term(expr)
+        self._start_memo()
 
     # -- symbols and functions ---------------------------------------------------------
     def _print_Symbol(self, expr, style="plain"):
@@ -194,7 +139,7 @@ class LatexPrinter(_OrderedTerms, _SympyLatexPrinter):
             return super()._print_Mul(expr)
         # a term of a sum keeps its minus ("x - 2 (a - b)"); anywhere else it goes into a sum
         absorbed = sign_absorbed(expr)
-        if absorbed is not None and not self._sum_term_consulted(expr):
+        if absorbed is not None and not self._is_sum_term(expr):
             return self._print_Mul(absorbed)
         coeff, rest = expr.as_coeff_Mul()
         if coeff.is_negative:
@@ -272,7 +217,7 @@ class LatexPrinter(_OrderedTerms, _SympyLatexPrinter):
     _print_BooleanFalse = _print_bool
 
 
-class UnicodePrinter(_OrderedTerms, _SympyPrettyPrinter):
+class UnicodePrinter(PrettyMemo, _SympyPrettyPrinter):
     """sympy's pretty printer (unicode) with the same names: θ₂, θ̇₂, c₂₃, m₁, I_xx1."""
 
     _default_settings = {**_SympyPrettyPrinter._default_settings, "joint_indices": {},
@@ -282,22 +227,7 @@ class UnicodePrinter(_OrderedTerms, _SympyPrettyPrinter):
         super().__init__(settings)
         self._joints = dict(self._settings["joint_indices"])
         self._sum_order = self._settings["order"]
-        self._memo: dict[tuple, prettyForm] = {}    # (expression, order) -> its form
-        self._ordered_terms: dict[tuple, tuple] = {}
-
-    def _print(self, expr, **kwargs):
-        """Each sub-expression is printed once per printer and term order (the only state
-        a print depends on); a copy is handed out, since sympy adjusts the forms it gets."""
-        if kwargs or not isinstance(expr, sp.Basic):
-            return super()._print(expr, **kwargs)
-        key = (expr, self._settings["order"])
-        try:
-            form = self._memo.get(key)
-        except TypeError:       # an unhashable (mutable) matrix
-            return super()._print(expr)
-        if form is None:
-            form = self._memo[key] = super()._print(expr)
-        return _copied(form)
+        self._start_memo()
 
     def _print_Symbol(self, e, bold_name=False):
         base, sub, dots = symbol_parts(e.name)
@@ -347,44 +277,9 @@ class UnicodePrinter(_OrderedTerms, _SympyPrettyPrinter):
         # order "none" keeps the textbook order given here in the factors' own prints.
         saved, self._settings["order"] = self._settings["order"], "none"
         try:
-            return self._product_form(sp.Mul(*factors, evaluate=False))
+            return pretty_product(self, sp.Mul(*factors, evaluate=False))
         finally:
             self._settings["order"] = saved
-
-    def _product_form(self, product):
-        """sympy's pretty product of factors in the order given (numerator over
-        denominator), without its step that moves physical quantities last: that step
-        imports sympy.physics.units (0.1-0.7 s), and robodyn's units are UnitText."""
-        args = product.args
-        if args[0] is sp.S.One or any(isinstance(arg, sp.Number) for arg in args[1:]):
-            forms = [self._print(arg) for arg in args]
-            # prettyForm.__mul__ absorbs a leading -1, as in sympy's own printer
-            negative_one = forms[0] == "-1"
-            if negative_one:
-                forms[0] = prettyForm("1", 0, 0)
-            form = prettyForm.__mul__(*forms)
-            if negative_one:
-                form = prettyForm("-" + form.s, form.baseline, form.binding)
-            return form
-        numerator, denominator = [], []
-        for item in args:
-            if item.is_commutative and item.is_Pow and item.exp.is_Rational \
-                    and item.exp.is_negative:
-                denominator.append(sp.Pow(item.base, -item.exp, evaluate=item.exp == -1))
-            elif item.is_Rational and item is not sp.S.Infinity:
-                if item.p != 1:
-                    numerator.append(sp.Rational(item.p))
-                if item.q != 1:
-                    denominator.append(sp.Rational(item.q))
-            else:
-                numerator.append(item)
-        top = [self._print(item) for item in numerator]
-        bottom = [self._print(item) for item in denominator]
-        if not bottom:
-            return prettyForm.__mul__(*top)
-        if not top:
-            top.append(self._print(sp.S.One))
-        return prettyForm.__mul__(*top) / prettyForm.__mul__(*bottom)
 
     def _print_cos(self, e):
         return self._trig(e, "c")
@@ -407,14 +302,6 @@ class UnicodePrinter(_OrderedTerms, _SympyPrettyPrinter):
         if isinstance(e.right, (sp.MatAdd, CrossProduct)):
             right = prettyForm(*right.parens())
         return prettyForm(*prettyForm(*left.right(" × ")).right(right))
-
-
-def _copied(form):
-    if not isinstance(form, prettyForm):
-        return form
-    clone = copy.copy(form)
-    clone.picture = list(form.picture)
-    return clone
 
 
 def format_number(value, *, times: str, power: str, digits: int = 6) -> str:

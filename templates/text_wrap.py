@@ -14,6 +14,7 @@ when the output is not a terminal). Out: lines no wider than that, wherever a br
 
 from __future__ import annotations
 
+import functools
 import shutil
 import textwrap
 import unicodedata
@@ -46,8 +47,15 @@ def visible_width(text: str) -> int:
     return sum(0 if unicodedata.combining(ch) else 1 for ch in text)
 
 
+@functools.lru_cache(maxsize=8192)
+def _line_width(line: str) -> int:
+    """:func:`visible_width` of one line of a form, kept: the breaker measures a form and
+    then its pieces, whose lines are the same strings again."""
+    return visible_width(line)
+
+
 def _form_width(form: prettyForm) -> int:
-    return max((visible_width(line) for line in form.picture), default=0)
+    return max((_line_width(line) for line in form.picture), default=0)
 
 
 def _beside(*forms) -> prettyForm:
