@@ -29,6 +29,7 @@ from sympy.printing.pretty.stringpict import prettyForm
 from robodyn.solvers.exercise.abbreviations import joint_indices
 from robodyn.solvers.expressions.greek import GREEK
 from robodyn.solvers.unevaluated import CrossProduct
+from robodyn.templates.printer_memo import LatexMemo, PrettyMemo, pretty_product
 from robodyn.templates.notation_rules import (
     factor_rank, positive_first, sign_absorbed, symbol_latex, symbol_parts, trig_subscript,
 )
@@ -39,7 +40,7 @@ __all__ = [
     "joint_indices", "unicode_block", "GREEK",
 ]
 
-class LatexPrinter(_SympyLatexPrinter):
+class LatexPrinter(LatexMemo, _SympyLatexPrinter):
     """sympy's LaTeX printer with robodyn's notation.
 
     Settings: ``joint_indices={theta2: "2", ...}`` enables c_{i}/s_{ij}; matrices print as
@@ -55,6 +56,7 @@ class LatexPrinter(_SympyLatexPrinter):
         super().__init__(settings)
         self._joints = dict(self._settings["joint_indices"])
         self._sum_terms: list[tuple] = []     # the terms of the sums being printed
+        self._start_memo()
 
     # -- symbols and functions ---------------------------------------------------------
     def _print_Symbol(self, expr, style="plain"):
@@ -136,9 +138,8 @@ class LatexPrinter(_SympyLatexPrinter):
         if not expr.is_commutative or any(isinstance(a, AppliedUndef) for a in expr.args):
             return super()._print_Mul(expr)
         # a term of a sum keeps its minus ("x - 2 (a - b)"); anywhere else it goes into a sum
-        in_sum = bool(self._sum_terms) and any(expr is term for term in self._sum_terms[-1])
-        absorbed = None if in_sum else sign_absorbed(expr)
-        if absorbed is not None:
+        absorbed = sign_absorbed(expr)
+        if absorbed is not None and not self._is_sum_term(expr):
             return self._print_Mul(absorbed)
         coeff, rest = expr.as_coeff_Mul()
         if coeff.is_negative:
@@ -216,7 +217,7 @@ class LatexPrinter(_SympyLatexPrinter):
     _print_BooleanFalse = _print_bool
 
 
-class UnicodePrinter(_SympyPrettyPrinter):
+class UnicodePrinter(PrettyMemo, _SympyPrettyPrinter):
     """sympy's pretty printer (unicode) with the same names: θ₂, θ̇₂, c₂₃, m₁, I_xx1."""
 
     _default_settings = {**_SympyPrettyPrinter._default_settings, "joint_indices": {},
@@ -226,6 +227,7 @@ class UnicodePrinter(_SympyPrettyPrinter):
         super().__init__(settings)
         self._joints = dict(self._settings["joint_indices"])
         self._sum_order = self._settings["order"]
+        self._start_memo()
 
     def _print_Symbol(self, e, bold_name=False):
         base, sub, dots = symbol_parts(e.name)
@@ -272,10 +274,10 @@ class UnicodePrinter(_SympyPrettyPrinter):
         if absorbed is not None:
             return self._print_Mul(absorbed)
         factors = sorted(sp.Mul.make_args(product), key=lambda f: factor_rank(f, self._joints))
-        # order "none" makes sympy keep the textbook order given here.
+        # order "none" keeps the textbook order given here in the factors' own prints.
         saved, self._settings["order"] = self._settings["order"], "none"
         try:
-            return super()._print_Mul(sp.Mul(*factors, evaluate=False))
+            return pretty_product(self, sp.Mul(*factors, evaluate=False))
         finally:
             self._settings["order"] = saved
 
