@@ -39,7 +39,8 @@ from robodyn.templates.messages import catalog
 from robodyn.templates.inline import tex_text
 from robodyn.templates.figure_refs import figure_numbers
 from robodyn.templates.pdf_split import PdfPages, UnsupportedPdf
-from robodyn.templates.rendering import _caption, _environment, _exercise_context, _html_figure
+from robodyn.templates.figure_captions import caption, html_figure
+from robodyn.templates.rendering import _environment, _exercise_context
 
 __all__ = ["write_sheets", "SHEET_FORMATS", "KEY_FORMATS"]
 
@@ -110,7 +111,7 @@ def _html(out, variants, lang, key_format, protect, progress) -> list[Path]:
     def figure(solution, number):   # drawn once per distinct set of the numbers it depends on
         key = (_figure_key(solution), number)
         if key not in made:
-            made[key] = _html_figure(solution, lang, number)
+            made[key] = html_figure(solution, lang, number)
         return made[key]
 
     for done, sheet in enumerate(variants.sheets, start=1):
@@ -231,7 +232,7 @@ def _draw_figures(variants, work: Path) -> dict[tuple, str | None]:
 
 def _figure_file(solution, lang: str, names: dict, number: int | None) -> dict | None:
     name = names.get(_figure_key(solution))
-    return None if name is None or number is None else {"src": name, **_caption(solution, lang, "tex", number)}
+    return None if name is None or number is None else {"src": name, **caption(solution, lang, "tex", number)}
 
 
 def _tex_document(env, lang, sheets, table=None, shared=None, split=False) -> str:

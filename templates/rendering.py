@@ -23,9 +23,11 @@ from markupsafe import Markup
 
 from robodyn.solvers.errors import OutputError
 from robodyn.templates.notation import UnicodePrinter, latex
-from robodyn.solvers.output_files import bounded_name, write_atomic
+from robodyn.solvers.output_files import write_atomic
 from robodyn.solvers.time_limit import stage
+from robodyn.templates.figure_captions import file_figure, html_figure, text_figure
 from robodyn.templates.figure_refs import FigureNumbers, figure_numbers, with_figure_numbers
+from robodyn.templates.untrusted_text import untrusted_text
 from robodyn.templates.blocks import TEMPLATES, Block, catalog, entry_namer, exercise_joints, solution_blocks
 from robodyn.templates.html_math import inline_mathml, rows_mathml
 from robodyn.templates.inline import html_text, latex_to_unicode, md_text, one_line, plain_text, tex_text
@@ -196,18 +198,6 @@ def _convert(block: Block, fmt: str, terminal: _Terminal | None = None) -> _Show
     return _Shown(block.kind, text, rows)
 
 
-def _untrusted(text: str, fmt: str) -> Any:
-    if fmt == "tex":
-        return tex_text(text)
-    if fmt == "md":
-        return md_text(text)
-    if fmt == "html":
-        return Markup(html_text(text, inline_mathml))
-    if fmt == "plain":     # text, to be wrapped by the caller
-        return plain_text(text)
-    return wrap_prose(plain_text(text), text_columns())
-
-
 def _statement(text: str, fmt: str, by_label: dict[str, int]) -> Any:
     text = with_figure_numbers(text, by_label)
     if not text.strip():
@@ -215,7 +205,7 @@ def _statement(text: str, fmt: str, by_label: dict[str, int]) -> Any:
     if fmt == "md":
         paragraphs = [p.strip() for p in text.strip().split("\n\n") if p.strip()]
         return "\n\n".join(f"*{md_text(p)}*" for p in paragraphs)
-    return _untrusted(text.strip(), fmt)
+    return untrusted_text(text.strip(), fmt)
 
 
 def _heading(exercise, lang: str, word_key: str) -> str:
@@ -242,7 +232,7 @@ def _exercise_context(solution, fmt: str, lang: str, *, with_solutions: bool,
             if shown is not None:
                 blocks.append(shown)
     return {
-        "heading": _untrusted(heading, fmt),
+        "heading": untrusted_text(heading, fmt),
         "plain_heading": heading,
         "anchor": "ex-" + "".join(ch if ch.isalnum() else "-" for ch in str(exercise.id)),
         "statement": _statement(statement_with_values(exercise.statement.get(lang),
@@ -263,78 +253,12 @@ def render_solution(solution, fmt: str, lang: str = "es") -> str:
     numbers = figure_numbers([solution])
     number = numbers.by_exercise[0]
     if fmt == "html":
-        figure = _html_figure(solution, lang, number)
+        figure = html_figure(solution, lang, number)
     else:
-        figure = _text_figure(solution, lang, number) if fmt == "text" else None
+        figure = text_figure(solution, lang, number) if fmt == "text" else None
     context = _exercise_context(solution, fmt, lang, with_solutions=True, figure=figure,
                                 by_label=numbers.by_label)
     return _template(fmt, "exercise").render(context)
-
-
-# -- figures ----------------------------------------------------------------------------------
-def _caption(solution, lang: str, fmt: str, number: int) -> dict[str, Any]:
-    """The caption's number and text: the file's ``figure.caption`` or one naming what is
-    drawn (a robot's DH convention); ``text`` is safe for ``fmt``, ``plain`` is for alt text."""
-    words = catalog(lang).document
-    exercise = solution.exercise
-    named = exercise.figure.caption if exercise.figure is not None else None
-    if exercise.kind == "robot":      # a robot's caption always names its DH convention
-        problem = exercise.problem
-        convention = words[f"convention_{problem.robot.convention}"]
-        if named is not None:
-            text = named.get(lang).strip() + " " + words["robot_convention"]
-        else:
-            text = words["robot_figure_state" if problem.state is not None else "robot_figure"]
-        text = text.replace("<<convention>>", convention)
-    else:
-        text = named.get(lang).strip() if named is not None else words["body_figure"]
-    return {"number": number, "word": words["figure"], "text": _untrusted(one_line(text), fmt),
-            "plain": f"{words['figure']} {number}. {plain_text(one_line(text))}"}
-
-
-def _text_figure(solution, lang: str, number: int | None) -> dict | None:
-    """The terminal shows no picture, only the caption (so that a reference has its figure)."""
-    if number is None:
-        return None
-    caption = _caption(solution, lang, "plain", number)   # wrapped as one line, brackets included
-    return {**caption, "line": wrap_prose(f"[{caption['word']} {number}. {caption['text']}]", text_columns())}
-
-
-def _html_figure(solution, lang: str, number: int | None) -> dict | None:
-    if number is None:
-        return None
-    from robodyn.templates import figures   # numpy and matplotlib: only for a figure
-    svg = figures.figure_svg(solution)
-    if svg is None:
-        return None
-    return {"src": figures.data_uri(svg, "image/svg+xml"), **_caption(solution, lang, "html", number)}
-
-
-def _file_figure(solution, lang: str, number: int | None, folder: Path, stem: str, fmt: str,
-                 protect: set[Path], used: set[str]) -> dict | None:
-    """Write the figure next to the document; ``src`` is relative to it.
-
-    ``used``: the names already written for this document; two ids with one safe name
-    (``cone.a``, ``cone-a``) get ``-2``, ``-3``... so each exercise shows its own figure."""
-    if number is None:
-        return None
-    suffix = "pdf" if fmt == "tex" else "svg"
-    from robodyn.templates import figures   # numpy and matplotlib: only for a figure
-    data = figures.figure_pdf(solution) if fmt == "tex" else figures.figure_svg(solution)
-    if data is None:
-        return None
-    exercise_id = str(solution.exercise.id)
-    safe_id = bounded_name("".join(ch if ch.isalnum() or ch in "-_" else "-" for ch in exercise_id),
-                           exercise_id)
-    base = f"{stem}-{safe_id}"
-    candidate, n = base, 1
-    while f"{candidate}.{suffix}".casefold() in used:   # case-insensitive file systems
-        n += 1
-        candidate = f"{base}-{n}"
-    name = f"{candidate}.{suffix}"
-    used.add(name.casefold())
-    write_atomic(folder / name, data, protect=protect)
-    return {"src": name, **_caption(solution, lang, fmt, number)}
 
 
 # -- documents --------------------------------------------------------------------------------
@@ -352,7 +276,7 @@ def _document_text(solutions, fmt: str, lang: str, title: str | None, with_solut
     if fmt == "html":
         exercises = [Markup(e) for e in exercises]
     return _template(fmt, "document").render(
-        title=_untrusted(title, fmt), contents=words["contents"], babel=words["babel"],
+        title=untrusted_text(title, fmt), contents=words["contents"], babel=words["babel"],
         lang=lang, exercises=exercises,
         toc=[{"heading": c["heading"], "anchor": c["anchor"]} if fmt == "html"
              else c["heading"] for c in contexts])
@@ -385,15 +309,15 @@ def render_document(solutions, fmt: str, lang: str = "es", *, title: str | None 
                 pdf = compile_pdf(Path(source))
             return write_atomic(Path(out), pdf.read_bytes(), protect=protect)
     if fmt == "html":
-        figure_for = lambda s, number: _html_figure(s, lang, number)
+        figure_for = lambda s, number: html_figure(s, lang, number)
     elif fmt == "text":
-        figure_for = lambda s, number: _text_figure(s, lang, number)
+        figure_for = lambda s, number: text_figure(s, lang, number)
     elif out is None:      # md and tex as a string: no figure files, the references still hold
         figure_for = lambda s, number: None
     else:
         used: set[str] = set()
         folder, stem = Path(out).parent, Path(out).stem
-        figure_for = lambda s, number: _file_figure(s, lang, number, folder, stem, fmt, protect, used)
+        figure_for = lambda s, number: file_figure(s, lang, number, folder, stem, fmt, protect, used)
     text = _document_text(solutions, fmt, lang, title, with_solutions, figure_for, numbers)
     if out is None:
         return text
