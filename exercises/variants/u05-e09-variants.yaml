@@ -5,9 +5,10 @@ id: u05-e09v
 number: 9
 kind: body
 title: {es: "Inercias de un cono", en: "Inertias of a cone"}
+figure: {label: cone-variant, caption: {es: "Cálculo de inercias para un cono.", en: "Finding the inertias of a cone."}}
 statement:
-  es: "Sea el cono de la Fig. 2, de radio {R} y altura {h}, macizo y de densidad {rho}. Determinar la masa y $I_{xx}$, $I_{yy}$ e $I_{zz}$ para el sistema de referencia $\\{1\\}$."
-  en: "Consider the solid cone of Fig. 2, of radius {R}, height {h} and density {rho}. Determine its mass and $I_{xx}$, $I_{yy}$ and $I_{zz}$ for frame $\\{1\\}$."
+  es: "Sea el cono de la Fig. {fig:cone-variant}, de radio {R} y altura {h}, macizo y de densidad {rho}. Determinar la masa y $I_{xx}$, $I_{yy}$ e $I_{zz}$ para el sistema de referencia $\\{1\\}$."
+  en: "Consider the solid cone of Fig. {fig:cone-variant}, of radius {R}, height {h} and density {rho}. Determine its mass and $I_{xx}$, $I_{yy}$ and $I_{zz}$ for frame $\\{1\\}$."
 body:
   shape: cone
   dimensions: {radius: R, height: h}

@@ -5,9 +5,10 @@ id: u05-e10v
 number: 10
 kind: robot
 title: {es: "Dinámica de un manipulador PRR por Newton-Euler", en: "Dynamics of a PRR manipulator by Newton-Euler"}
+figure: {label: prr-variant, caption: {es: "Robot manipulador con configuración PRR.", en: "A manipulator with a PRR configuration."}}
 statement:
-  es: "Empleando las ecuaciones de Newton-Euler, determinar las ecuaciones dinámicas del robot manipulador mostrado en la Fig. 4 y evaluar los pares y fuerzas en el estado dado, con $m_3$ = {m3} y $L_3$ = {L3}."
-  en: "Using the Newton-Euler equations, determine the dynamic equations of the manipulator shown in Fig. 4 and evaluate the joint forces and torques at the given state, with $m_3$ = {m3} and $L_3$ = {L3}."
+  es: "Empleando las ecuaciones de Newton-Euler, determinar las ecuaciones dinámicas del robot manipulador mostrado en la Fig. {fig:prr-variant} y evaluar los pares y fuerzas en el estado dado, con $m_3$ = {m3} y $L_3$ = {L3}."
+  en: "Using the Newton-Euler equations, determine the dynamic equations of the manipulator shown in Fig. {fig:prr-variant} and evaluate the joint forces and torques at the given state, with $m_3$ = {m3} and $L_3$ = {L3}."
 robot:
   convention: modified
   angles: degrees
