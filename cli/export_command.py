@@ -75,7 +75,7 @@ def _model(file: Path):
 def register(app: typer.Typer) -> None:
     """Add the ``export`` command to ``app``."""
 
-    @app.command(help=_HELP)
+    @app.command(help=_HELP, short_help="Write a robot's dynamic model (tau, M, C, G) as Python, C or Octave code.")
     @exit_on_error
     def export(
         file: Annotated[Path, typer.Argument(help="A robot exercise YAML file.")],

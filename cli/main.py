@@ -80,8 +80,9 @@ def validate(
     files: Annotated[List[Path], typer.Argument(help="Exercise YAML files to check.",
                                                 autocompletion=complete_exercise_path)],
 ) -> None:
-    """Check exercise files without solving them: one located message per bad file; the
-    files given together are one set (figure labels unique, {fig:label} references known)."""
+    """Check exercise files without solving them: one located message per bad file.
+
+    The files given together are one set: figure labels unique, {fig:label} references known."""
     failures, loaded = 0, []
     from robodyn.solvers.exercise.figure_labels import check_figure_labels
     from robodyn.solvers.exercise.loader import load_exercise   # sympy: not for --help

@@ -139,7 +139,7 @@ def _solve_all(files: list[Path], form: str = "auto", cache: bool = True):
 def register(app: typer.Typer) -> None:
     """Add the ``render`` command to ``app``."""
 
-    @app.command("render", help=_HELP)
+    @app.command("render", help=_HELP, short_help="Solve exercise files and folders and write one solution document (md, tex, pdf, html, text).")
     @exit_on_error
     def render(
         paths: Annotated[list[Path], typer.Argument(help="Exercise files and/or folders.",
