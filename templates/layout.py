@@ -23,7 +23,7 @@ from robodyn.solvers.unevaluated import CrossProduct
 from robodyn.templates.notation import LatexPrinter, split_matmul
 from robodyn.templates.notation_rules import positive_first
 
-__all__ = ["TEXT_WIDTH", "latex_width", "Broken", "EntryNamer", "break_form"]
+__all__ = ["TEXT_WIDTH", "latex_width", "Broken", "EntryNamer", "break_form", "named_entries"]
 
 # The text width of the LaTeX document (A4, 2.5 cm margins, 10 pt: 455 pt) in units.
 TEXT_WIDTH = 64.0
@@ -270,20 +270,26 @@ class _Breaker:
                 + [r"\left. %s\right)" % inner[-1]])
 
     def named(self, matrix: sp.MatrixBase) -> sp.ImmutableMatrix:
-        letter = self.entry_name or self.namer.next()
-        rows, cols = matrix.shape
-        vector = cols == 1 or rows == 1
-        entries = []
-        for i, j in cartesian(range(rows), range(cols)):
-            value = matrix[i, j]
-            if value == 0:
-                entries.append(sp.Integer(0))
-                continue
-            index = f"{max(i, j) + 1}" if vector else f"{i + 1}{j + 1}"
-            name = sp.Symbol(f"{letter}{index}")
-            entries.append(name)
-            self.definitions.append((self.tex(name), self.lines(value, TEXT_WIDTH - 8)))
-        return sp.ImmutableMatrix(rows, cols, entries)
+        shown, named = named_entries(matrix, self.entry_name or self.namer.next())
+        self.definitions += [(self.tex(name), self.lines(value, TEXT_WIDTH - 8)) for name, value in named]
+        return shown
+
+
+def named_entries(matrix: sp.MatrixBase, letter: str) -> tuple[sp.ImmutableMatrix, list[tuple]]:
+    """A matrix too wide to show, with each non-zero entry named (``β₁``... for a vector,
+    ``β₁₂``... for a matrix): the matrix of names and the (name, value) definitions."""
+    rows, cols = matrix.shape
+    vector = cols == 1 or rows == 1
+    entries, named = [], []
+    for i, j in cartesian(range(rows), range(cols)):
+        value = matrix[i, j]
+        if value == 0:
+            entries.append(sp.Integer(0))
+            continue
+        name = sp.Symbol(f"{letter}{max(i, j) + 1 if vector else f'{i + 1}{j + 1}'}")
+        entries.append(name)
+        named.append((name, value))
+    return sp.ImmutableMatrix(rows, cols, entries), named
 
 
 def break_form(form, printer: LatexPrinter, namer: EntryNamer, width: float,

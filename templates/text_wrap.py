@@ -18,13 +18,12 @@ import functools
 import shutil
 import textwrap
 import unicodedata
-from itertools import product as cartesian
 
 import sympy as sp
 from sympy.printing.pretty.stringpict import prettyForm
 
 from robodyn.solvers.unevaluated import CrossProduct
-from robodyn.templates.layout import EntryNamer
+from robodyn.templates.layout import EntryNamer, named_entries
 from robodyn.templates.notation import UnicodePrinter, split_matmul
 from robodyn.templates.notation_rules import positive_first
 
@@ -185,19 +184,8 @@ class FormBreaker:
         key = sp.ImmutableMatrix(matrix)
         if key in self.known:
             return self.known[key]
-        letter = self.namer.next()
-        rows, cols = matrix.shape
-        vector = cols == 1 or rows == 1
-        entries = []
-        for i, j in cartesian(range(rows), range(cols)):
-            value = matrix[i, j]
-            if value == 0:
-                entries.append(sp.Integer(0))
-                continue
-            name = sp.Symbol(f"{letter}{max(i, j) + 1 if vector else f'{i + 1}{j + 1}'}")
-            entries.append(name)
-            self.definitions.append((name, value))
-        self.known[key] = sp.ImmutableMatrix(rows, cols, entries)
+        self.known[key], named = named_entries(matrix, self.namer.next())
+        self.definitions += named
         return self.known[key]
 
 

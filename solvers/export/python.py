@@ -25,36 +25,33 @@ __all__ = ["python_module", "CHUNK", "standalone", "files"]
 _RESERVED_PYTHON = {"numpy", "q", "qd", "qdd"}
 
 
-class _NumpyPrinter(NumPyPrinter):
+class _PlainPowers:
+    """Small integer powers as products, square roots through ``_module``; floats as Python
+    writes them (shared by the NumPy and the plain-float printers)."""
+
+    _module = "math"
+
+    def _print_Pow(self, expr, rational=False):
+        base, exp = expr.base, expr.exp
+        if exp.is_Integer and 1 < exp <= 4:
+            factor = self.parenthesize(base, 60)
+            return "*".join([factor] * int(exp))
+        if exp == sp.S.Half:
+            return f"{self._module}.sqrt({self._print(base)})"
+        return super()._print_Pow(expr, rational)
+
+    def _print_Float(self, expr):
+        return repr(float(expr))
+
+
+class _NumpyPrinter(_PlainPowers, NumPyPrinter):
     """Elementwise NumPy (``numpy.sin`` ...), small integer powers as products."""
 
-    def _print_Pow(self, expr, rational=False):
-        base, exp = expr.base, expr.exp
-        if exp.is_Integer and 1 < exp <= 4:
-            factor = self.parenthesize(base, 60)
-            return "*".join([factor] * int(exp))
-        if exp == sp.S.Half:
-            return f"numpy.sqrt({self._print(base)})"
-        return super()._print_Pow(expr, rational)
-
-    def _print_Float(self, expr):
-        return repr(float(expr))
+    _module = "numpy"
 
 
-class _MathPrinter(PythonCodePrinter):
+class _MathPrinter(_PlainPowers, PythonCodePrinter):
     """Plain-float Python (``math.sin`` ...), small integer powers as products."""
-
-    def _print_Pow(self, expr, rational=False):
-        base, exp = expr.base, expr.exp
-        if exp.is_Integer and 1 < exp <= 4:
-            factor = self.parenthesize(base, 60)
-            return "*".join([factor] * int(exp))
-        if exp == sp.S.Half:
-            return f"math.sqrt({self._print(base)})"
-        return super()._print_Pow(expr, rational)
-
-    def _print_Float(self, expr):
-        return repr(float(expr))
 
 
 def _check_python_names(names: Names) -> None:
