@@ -19,6 +19,7 @@ from typing import Iterable, Sequence
 import sympy as sp
 
 from robodyn.solvers.expressions.numbers import as_sympy
+from robodyn.solvers.robots.cse.canonical import negative, product, total
 
 __all__ = ["Program", "CSEBlock", "Vec", "ZERO3", "add", "sub", "scale", "cross", "matvec",
            "matTvec", "cross_z", "count_operations", "floated", "symbols_read"]
@@ -101,7 +102,7 @@ class Program:
         if _negative(expr):
             # Name the positive form: -t is then free where it is used (a subtraction),
             # where naming -2*a or -a - b would cost a negation of its own.
-            return -self.name(-expr)
+            return negative(self.name(negative(expr)))
         known = self._names.get(expr)
         if known is not None:
             return known
@@ -140,20 +141,26 @@ _ZERO, _ONE = sp.S.Zero, sp.S.One
 
 
 def _mul(a: sp.Expr, b: sp.Expr) -> sp.Expr:
+    a, b = _exact(a), _exact(b)
     if a is _ZERO or b is _ZERO:
         return _ZERO
     if a is _ONE:
         return b
     if b is _ONE:
         return a
-    return a * b
+    return product(a, b)
+
+
+def _exact(value) -> sp.Expr:
+    """A Python number given to a vector helper (``scale(3, u)``) as a sympy number."""
+    return value if isinstance(value, sp.Basic) else as_sympy(value)
 
 
 def _sum(terms) -> sp.Expr:
-    terms = [t for t in terms if t is not _ZERO]
+    terms = [t for t in map(_exact, terms) if t is not _ZERO]
     if not terms:
         return _ZERO
-    return terms[0] if len(terms) == 1 else sp.Add(*terms)
+    return terms[0] if len(terms) == 1 else total(terms)
 
 
 def add(*vectors: Vec) -> Vec:
@@ -161,7 +168,7 @@ def add(*vectors: Vec) -> Vec:
 
 
 def sub(u: Vec, v: Vec) -> Vec:
-    return (u[0] - v[0], u[1] - v[1], u[2] - v[2])
+    return tuple(_sum((u[i], negative(v[i]))) for i in range(3))
 
 
 def scale(k: sp.Expr, v: Vec) -> Vec:
@@ -169,14 +176,14 @@ def scale(k: sp.Expr, v: Vec) -> Vec:
 
 
 def cross(u: Vec, v: Vec) -> Vec:
-    return (_sum((_mul(u[1], v[2]), -_mul(u[2], v[1]))),
-            _sum((_mul(u[2], v[0]), -_mul(u[0], v[2]))),
-            _sum((_mul(u[0], v[1]), -_mul(u[1], v[0]))))
+    return (_sum((_mul(u[1], v[2]), negative(_mul(u[2], v[1])))),
+            _sum((_mul(u[2], v[0]), negative(_mul(u[0], v[2])))),
+            _sum((_mul(u[0], v[1]), negative(_mul(u[1], v[0])))))
 
 
 def cross_z(u: Vec) -> Vec:
     """u × z for z = (0, 0, 1)."""
-    return (u[1], -u[0], _ZERO)
+    return (u[1], negative(u[0]), _ZERO)
 
 
 def matvec(R: Sequence[Sequence[sp.Expr]], v: Vec) -> Vec:
