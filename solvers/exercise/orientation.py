@@ -45,10 +45,11 @@ ORIENTATION_KEYS = ("R", "rpy", "euler_zyx", "euler_zyz", "axis_angle")
 TOLERANCE = 1e-6
 #: how close a decimal must be to an exact value to stand for it (0.866 for sqrt(3)/2)
 _ROUNDING = 5e-4
-_EXACT = tuple(sp.nsimplify(v) for v in (0, 1, sp.Rational(1, 2), sp.sqrt(2) / 2, sp.sqrt(3) / 2,
-                                         sp.sqrt(3) / 3, sp.sqrt(6) / 3, sp.Rational(1, 3),
-                                         sp.Rational(2, 3), (sp.sqrt(6) - sp.sqrt(2)) / 4,
-                                         (sp.sqrt(6) + sp.sqrt(2)) / 4))
+# Written out (not through nsimplify, which would turn cos 15° into sqrt(1/2 + sqrt(3)/4) and
+# load sympy's tensor modules on every command that reads an exercise).
+_EXACT = (sp.S.Zero, sp.S.One, sp.Rational(1, 2), sp.sqrt(2) / 2, sp.sqrt(3) / 2, sp.sqrt(3) / 3,
+          sp.sqrt(6) / 3, sp.Rational(1, 3), sp.Rational(2, 3), (sp.sqrt(6) - sp.sqrt(2)) / 4,
+          (sp.sqrt(6) + sp.sqrt(2)) / 4)
 _HINT = ("a rotation has orthonormal rows and det R = +1; or give the attitude by angles, "
          "e.g. rpy: [0, 0, 90 deg] or axis_angle: {axis: [0, 0, 1], angle: 90 deg}")
 

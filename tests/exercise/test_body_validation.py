@@ -82,8 +82,12 @@ def test_decimals_that_stand_for_exact_values_are_rounded_and_said_so(tmp_path):
           "3": {origin: [0, 0, 0], R: [[0.6, -0.8, 0], [0.8, 0.6, 0], [0, 0, 1]]}
           "4": {origin: [0, 0, 0], R: [[0.28, -0.96, 0], [0.96, 0.28, 0], [0, 0, 1]]}
           "5": {origin: [0, 0, 0], R: [[0.1234567, -0.99235, 0], [0.99235, 0.1234567, 0], [0, 0, 1]]}
+          "6": {origin: [0, 0, 0], R: [[0.9659, -0.2588, 0], [0.2588, 0.9659, 0], [0, 0, 1]]}
         """)
     frames = {f.name: f for f in exercise.problem.frames}
+    # 15°: the textbook's (√6 ± √2)/4, not nsimplify's sqrt(1/2 ± √3/4)
+    assert frames["6"].R[0, 0] == (sp.sqrt(6) + sp.sqrt(2)) / 4
+    assert frames["6"].R[1, 0] == (sp.sqrt(6) - sp.sqrt(2)) / 4 and frames["6"].reading == "rounded"
     assert frames["1"].R[0, 0] == sp.sqrt(3) / 2 and frames["1"].reading == "rounded"
     assert frames["2"].R == frames["1"].R
     assert frames["3"].reading == "exact" and frames["3"].R[0, 0] == sp.Rational(3, 5)
