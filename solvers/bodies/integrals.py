@@ -14,9 +14,11 @@ pi*R**2*h*rho/3
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import sympy as sp
 
+from robodyn.solvers.bodies.definite import definite_integral
 from robodyn.solvers.bodies.tidy import tidy
 from robodyn.solvers.exercise.model import Body, Region
 
@@ -103,9 +105,7 @@ def integral(region: Region, integrand: sp.Expr) -> sp.Integral:
 
 def integrate_over(region: Region, integrand: sp.Expr) -> sp.Expr:
     """Evaluate the integral of ``integrand`` dV over the region."""
-    expr = integrand * volume_element(region)
-    for bound in region.bounds:
-        expr = sp.integrate(sp.expand(expr), bound)
+    expr = _integrated(region.bounds, integrand * volume_element(region))[-1]
     return tidy(sp.simplify(expr)) if expr.has(sp.sin, sp.cos) else tidy(expr)
 
 
@@ -115,10 +115,30 @@ def partial_integral(region: Region, integrand: sp.Expr) -> sp.Integral | None:
     coordinate."""
     if len(region.bounds) < 2:
         return None
-    expr = integrand * volume_element(region)
-    for bound in region.bounds[:-1]:
-        expr = sp.integrate(sp.expand(expr), bound)
-    return sp.Integral(sp.factor(sp.simplify(expr)), region.bounds[-1])
+    expr = _integrated(region.bounds, integrand * volume_element(region))[-2]
+    # a rational function needs no simplify before factor (factor is its canonical form)
+    return sp.Integral(sp.factor(_simplified(expr)), region.bounds[-1])
+
+
+@lru_cache(maxsize=128)
+def _integrated(bounds: tuple, expr: sp.Expr) -> tuple[sp.Expr, ...]:
+    """The integrand after each bound, innermost first: the steps and the value share them."""
+    stages = []
+    for bound in bounds:
+        expr = definite_integral(expr, bound)
+        stages.append(expr)
+    return tuple(stages)
+
+
+def _simplified(expr: sp.Expr) -> sp.Expr:
+    return expr if _is_rational_function(expr) else sp.simplify(expr)
+
+
+def _is_rational_function(expr: sp.Expr) -> bool:
+    """Sums, products and integer powers of symbols and numbers (pi counts as a symbol)."""
+    return all(isinstance(node, (sp.Add, sp.Mul, sp.Symbol, sp.Number, sp.NumberSymbol))
+               or (isinstance(node, sp.Pow) and node.exp.is_Integer)
+               for node in sp.preorder_traversal(expr))
 
 
 def inertia_integrand(p: sp.ImmutableMatrix, entry: str) -> sp.Expr:
