@@ -26,8 +26,6 @@ from robodyn.solvers.exercise.field_reader import FieldReader
 from robodyn.solvers.exercise.figure_labels import figure_name, figure_references
 from robodyn.solvers.exercise.files import find_files
 from robodyn.solvers.exercise.grading_policy import GRADING_KEYS, read_grading
-from robodyn.solvers.exercise.load_body import body_problem
-from robodyn.solvers.exercise.load_robot import robot_problem
 from robodyn.solvers.exercise.yaml_source import read_yaml
 from robodyn.solvers.time_limit import stage
 from robodyn.solvers.variants.spec import VARIANT_KEYS, read_variants
@@ -116,9 +114,11 @@ def _build(r: FieldReader, roles: SymbolRoles, path: Path,
     figure = figure_name(r, kind, _text) if "figure" in top else None
     if kind == "concept":
         problem: m.Problem = _concept(r)
-    elif kind == "body":
+    elif kind == "body":   # each kind's reader is imported when an exercise of it is read
+        from robodyn.solvers.exercise.load_body import body_problem
         problem = body_problem(r, roles, _want(r, m.BODY_WANTS))
     else:
+        from robodyn.solvers.exercise.load_robot import robot_problem
         problem = robot_problem(r, roles, _want(r, m.ROBOT_WANTS))
     return m.Exercise(id=exercise_id, number=number, title=title, statement=statement, kind=kind,
                       problem=problem, source=path, points=grading.points, symbols=symbols or {},

@@ -30,6 +30,7 @@ Matrix([
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import TYPE_CHECKING, Literal
 
 import sympy as sp
@@ -45,10 +46,18 @@ ORIENTATION_KEYS = ("R", "rpy", "euler_zyx", "euler_zyz", "axis_angle")
 TOLERANCE = 1e-6
 #: how close a decimal must be to an exact value to stand for it (0.866 for sqrt(3)/2)
 _ROUNDING = 5e-4
-_EXACT = tuple(sp.nsimplify(v) for v in (0, 1, sp.Rational(1, 2), sp.sqrt(2) / 2, sp.sqrt(3) / 2,
-                                         sp.sqrt(3) / 3, sp.sqrt(6) / 3, sp.Rational(1, 3),
-                                         sp.Rational(2, 3), (sp.sqrt(6) - sp.sqrt(2)) / 4,
-                                         (sp.sqrt(6) + sp.sqrt(2)) / 4))
+
+
+@lru_cache(maxsize=None)
+def _exact_values() -> tuple[sp.Expr, ...]:
+    """The exact values a decimal may stand for, built when a decimal is first read (not at
+    import: every command that loads an exercise would pay for them)."""
+    return tuple(sp.nsimplify(v) for v in (0, 1, sp.Rational(1, 2), sp.sqrt(2) / 2, sp.sqrt(3) / 2,
+                                           sp.sqrt(3) / 3, sp.sqrt(6) / 3, sp.Rational(1, 3),
+                                           sp.Rational(2, 3), (sp.sqrt(6) - sp.sqrt(2)) / 4,
+                                           (sp.sqrt(6) + sp.sqrt(2)) / 4))
+
+
 _HINT = ("a rotation has orthonormal rows and det R = +1; or give the attitude by angles, "
          "e.g. rpy: [0, 0, 90 deg] or axis_angle: {axis: [0, 0, 1], angle: 90 deg}")
 
@@ -154,7 +163,7 @@ def _is_rotation(R: sp.MatrixBase) -> bool:
 def _round(entry: sp.Expr) -> sp.Expr:
     """The exact value a decimal obviously stands for (0.866 -> sqrt(3)/2), else itself."""
     value = float(entry)
-    for exact in _EXACT:
+    for exact in _exact_values():
         for signed in (exact, -exact):
             if abs(value - float(signed)) <= _ROUNDING:
                 return signed
