@@ -58,6 +58,22 @@ def test_validate_loads_the_exercise_but_no_renderer():
         assert _loaded(modules, package) == [], package
 
 
+def test_a_body_solve_imports_neither_the_robot_side_nor_simplify(tmp_path):
+    # the cone integrates by exact rules: no sympy.simplify (which loads sympy.physics.units),
+    # no robot readers or solvers, no numeric or plotting libraries for terminal output
+    env_cache = {"ROBODYN_CACHE_DIR": str(tmp_path)}
+    done = subprocess.run([sys.executable, "-c", _IMPORTED_AFTER, "solve", str(UNIT / "u05-e09.yaml"),
+                           "--no-cache"], capture_output=True, text=True, timeout=120, check=True,
+                          env={**os.environ, **env_cache})
+    report = json.loads(done.stdout.strip().splitlines()[-1])
+    modules = set(report["modules"])
+    assert report["code"] in (0, None)
+    assert "robodyn.solvers.bodies.definite" in modules     # it did solve the body
+    for package in ("numpy", "matplotlib", "sympy.physics", "robodyn.solvers.robots",
+                    "robodyn.solvers.exercise.load_robot"):
+        assert _loaded(modules, package) == [], package
+
+
 def test_show_completion_prints_a_bash_script():
     # the shell given as the argument (detection off, as Typer's own tests do); Typer reads
     # that setting when it builds the command, so a fresh interpreter
