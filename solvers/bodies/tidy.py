@@ -25,6 +25,8 @@ c**2
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 from sympy.core.mul import _keep_coeff
 
@@ -35,7 +37,13 @@ __all__ = ["tidy"]
 
 def tidy(expr: sp.Expr) -> sp.Expr:
     """``expr`` factored, with differences of squares joined and no minus before a sum."""
-    expr = as_sympy(expr)   # a solver's value (sympy or a plain number), never text
+    return _tidied(as_sympy(expr))   # a solver's value (sympy or a plain number), never text
+
+
+@lru_cache(maxsize=1024)
+def _tidied(expr: sp.Expr) -> sp.Expr:
+    """tidy of one expression, remembered: a composite body tidies the same entries again
+    (a symmetric tensor's mirror entries, each part's tensor in the sum and in its step)."""
     if any(f.free_symbols for f in expr.atoms(sp.sin, sp.cos)):   # of an angle symbol
         expr = sp.trigsimp(expr)
     expr = sp.factor(expr)
