@@ -7,8 +7,10 @@ coordinate ``u`` being integrated. By linearity each distinct ``f`` is integrate
 - ``u**n`` (n = 0, 1, 2, ...): ``(b**(n+1) - a**(n+1)) / (n+1)``, whatever the bounds are
   (a cone's ``r`` runs up to ``R (1 - z/h)``);
 - ``cos(u)**p * sin(u)**q`` over a whole turn (``b - a = 2 pi``): zero when p or q is odd,
-  else ``2 pi (p-1)!! (q-1)!! / (p+q)!!`` (Wallis);
-- anything else (``sin(theta)`` over half a turn, an exponential density, ...): sympy's
+  else ``2 pi (p-1)!! (q-1)!! / (p+q)!!`` (Wallis); over ``[0, pi/2]`` (a hemisphere's
+  theta) ``B((p+1)/2, (q+1)/2) / 2``, and over ``[0, pi]`` (a sphere's) zero for odd p,
+  else twice that;
+- anything else (a wedge's angle, an exponential density, a square root, ...): sympy's
   ``integrate`` of that factor alone, remembered, so a solve asks it once per factor.
 
 The result is the same number sympy's ``integrate`` gives for the whole integrand, in a
@@ -49,8 +51,10 @@ def _factor_integral(factor: sp.Expr, u: sp.Symbol, lower: sp.Expr, upper: sp.Ex
     if power is not None:
         return (upper ** (power + 1) - lower ** (power + 1)) / (power + 1)
     exponents = _trig_exponents(factor, u)
-    if exponents is not None and sp.expand(upper - lower) == 2 * sp.pi:
-        return _whole_turn(*exponents)
+    if exponents is not None:
+        value = _over_turns(*exponents, lower, upper)
+        if value is not None:
+            return value
     return _integrated(factor, u, lower, upper)
 
 
@@ -81,11 +85,25 @@ def _trig_exponents(factor: sp.Expr, u: sp.Symbol) -> tuple[int, int] | None:
     return p, q
 
 
-def _whole_turn(p: int, q: int) -> sp.Expr:
-    """∫ cos^p sin^q over a whole turn."""
-    if p % 2 or q % 2:
-        return sp.Integer(0)
-    return 2 * sp.pi * sp.factorial2(p - 1) * sp.factorial2(q - 1) / sp.factorial2(p + q)
+def _over_turns(p: int, q: int, lower: sp.Expr, upper: sp.Expr) -> sp.Expr | None:
+    """∫ cos^p sin^q over a whole turn, [0, pi] or [0, pi/2]; None over other bounds."""
+    if sp.expand(upper - lower) == 2 * sp.pi:
+        if p % 2 or q % 2:
+            return sp.Integer(0)
+        return 2 * sp.pi * sp.factorial2(p - 1) * sp.factorial2(q - 1) / sp.factorial2(p + q)
+    if lower != 0:
+        return None
+    if upper == sp.pi / 2:
+        return _quarter_turn(p, q)
+    if upper == sp.pi:   # cos is odd about pi/2, sin even
+        return sp.Integer(0) if p % 2 else 2 * _quarter_turn(p, q)
+    return None
+
+
+def _quarter_turn(p: int, q: int) -> sp.Expr:
+    """∫_0^(pi/2) cos^p sin^q = B((p+1)/2, (q+1)/2) / 2, exact (gammas of halves)."""
+    half = sp.Rational(1, 2)
+    return sp.gamma((p + 1) * half) * sp.gamma((q + 1) * half) / (2 * sp.gamma((p + q) * half + 1))
 
 
 @lru_cache(maxsize=256)

@@ -2,7 +2,7 @@
 
 Each exact rule (powers of the coordinate, whole turns of sines and cosines) and the fallback
 (any other factor goes to sympy's ``integrate``) is checked on its own, then whole bodies:
-the cone, prism and cylinder of any dynamics text, and custom regions with bounds that are
+the cone, prism, cylinder and sphere of any dynamics text, and custom regions with bounds that are
 not polynomials or densities that are not polynomials.
 """
 
@@ -46,9 +46,20 @@ def test_whole_turns_of_sines_and_cosines_follow_wallis(p, q):
         assert definite_integral(sp.cos(phi) ** p * sp.sin(phi) ** q, (phi, 0, 2 * sp.pi)) == wallis[(p, q)]
 
 
+def test_half_and_quarter_turns_are_exactly_sympys():
+    for p in range(6):
+        for q in range(6):
+            integrand = sp.cos(theta) ** p * sp.sin(theta) ** q
+            for bound in ((theta, 0, sp.pi / 2), (theta, 0, sp.pi)):
+                assert definite_integral(integrand, bound) == sp.integrate(integrand, bound), (p, q, bound)
+    # a sphere's theta: ∫_0^pi sin^3 = 4/3; a hemisphere's: ∫_0^(pi/2) cos sin = 1/2
+    assert definite_integral(sp.sin(theta) ** 3, (theta, 0, sp.pi)) == sp.Rational(4, 3)
+    assert definite_integral(sp.sin(theta) * sp.cos(theta), (theta, 0, sp.pi / 2)) == sp.Rational(1, 2)
+
+
 @pytest.mark.parametrize("integrand, bound", [
-    (r**3 * sp.sin(theta) * sp.cos(theta) ** 2, (theta, 0, sp.pi / 2)),   # not a whole turn
-    (sp.cos(phi) ** 2, (phi, 0, sp.pi / 2)),
+    (r**3 * sp.sin(theta) * sp.cos(theta) ** 2, (theta, 0, sp.pi / 3)),   # a cap: no rule
+    (sp.cos(phi) ** 2, (phi, sp.pi / 4, sp.pi / 2)),
     (k * sp.exp(-z / h) * z, (z, 0, h)),                                  # not a polynomial
     (sp.cos(2 * phi) ** 2, (phi, 0, 2 * sp.pi)),                          # another angle
     (r * sp.sqrt(1 + r), (r, 0, 3)),
@@ -91,9 +102,19 @@ def test_a_prism_and_a_cylinder_against_their_closed_forms():
     assert sp.simplify(cylinder.inertia_com - sp.diag(transverse, transverse, m * R**2 / 2)) == sp.zeros(3)
 
 
+def test_a_sphere_and_a_hemisphere_against_their_closed_forms():
+    sphere = Region("spherical", ((r, 0, R), (theta, 0, sp.pi), (phi, 0, 2 * sp.pi)))
+    m = sp.Rational(4, 3) * sp.pi * R**3 * rho
+    assert integrate_over(sphere, rho) == m
+    assert same(integrate_over(sphere, r**2 * sp.sin(theta) ** 2 * rho), sp.Rational(2, 5) * m * R**2)
+    hemisphere = Region("spherical", ((r, 0, R), (theta, 0, sp.pi / 2), (phi, 0, 2 * sp.pi)))
+    # its centre of mass is 3R/8 above the flat face (Beer & Johnston, Appendix B)
+    assert same(integrate_over(hemisphere, r * sp.cos(theta)) / integrate_over(hemisphere, 1), 3 * R / 8)
+
+
 def test_custom_regions_with_a_quarter_disc_and_a_density_field():
-    # a quarter of a cylinder: the phi integral is not a whole turn (sympy's integrate does it)
-    quarter = Region("cylindrical", ((r, 0, R), (phi, 0, sp.pi / 2), (z, 0, h)))
+    # a quarter of a cylinder: the phi integral is a quarter turn
+    quarter = Region("cylindrical", ((r, 0, R), (phi, 0, sp.pi / 2), (z, 0, h)))   # a quarter turn
     assert same(integrate_over(quarter, x_of := r * sp.cos(phi)), sp.integrate(
         x_of * r, (r, 0, R), (phi, 0, sp.pi / 2), (z, 0, h)))
     assert same(integrate_over(quarter, r * sp.cos(phi)) / integrate_over(quarter, 1), 4 * R / (3 * sp.pi))
