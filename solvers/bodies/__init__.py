@@ -4,6 +4,8 @@
 
     BodyProblem ──► integrals.region_of      every shape (cuboid ... custom) as a region
                     integrals.integrate_body  mass, centre of mass, tensor at the centre
+                    definite                  each integral term by term: exact rules for
+                                              powers and turns, sympy's integrate otherwise
                         │
                         ▼
                     steiner                   the body's frame changes: I^F = R I^C R^T + m(...)
