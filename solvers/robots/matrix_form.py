@@ -7,7 +7,7 @@ This is the matrix form of the equations of motion (the module was ``factorizati
 Out: :class:`Factorization` -- M (∂τ/∂q̈ when not given), C by Christoffel symbols
 C_kj = Σ_i ½ (∂M_kj/∂q_i + ∂M_ki/∂q_j - ∂M_ij/∂q_k) q̇_i, G = τ(q, 0, 0) with w = 0
 (gravity alone: the wrench term is its own result), Ṁ, Ṁ - 2C and whether it is
-skew-symmetric (proved exactly with :func:`~robodyn.solvers.robots.simplify.vanishes`),
+skew-symmetric (proved exactly with :func:`~robodyn.solvers.robots.trig_zero.identically_zero`),
 with their Steps. The model's formula names every extra term the robot has (rotor
 inertias, friction: :mod:`~robodyn.solvers.robots.drive`).
 """
@@ -20,7 +20,8 @@ import sympy as sp
 
 from robodyn.solvers.exercise.model import Robot
 from robodyn.solvers.robots.drive import model_key
-from robodyn.solvers.robots.simplify import readable_matrix, vanishes
+from robodyn.solvers.robots.simplify import readable_matrix
+from robodyn.solvers.robots.trig_zero import identically_zero
 from robodyn.solvers.steps import Step, section
 
 __all__ = ["Factorization", "factorize", "christoffel_C", "mass_matrix_rate", "mass_matrix_from_tau"]
@@ -90,7 +91,7 @@ def factorize(robot: Robot, tau: sp.MatrixBase, M: sp.MatrixBase | None = None,
         n = len(q)
         Mdot = tidy(mass_matrix_rate(M, q, qd))
         S = tidy(Mdot - 2 * C)
-        skew = all(vanishes(S[i, j] + S[j, i]) for i in range(n) for j in range(i, n))
+        skew = all(identically_zero(S[i, j] + S[j, i]) for i in range(n) for j in range(i, n))
         steps += [Step("fact.Mdot", {}, (Mdot,)), Step("fact.Mdot_minus_2C", {}, (S,)),
                   Step("fact.skew.holds" if skew else "fact.skew.fails", {}, ())]
     return Factorization(M, C, G, Mdot, S, skew, tuple(steps))

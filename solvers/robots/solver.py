@@ -28,8 +28,9 @@ from robodyn.solvers.robots.kinematics import forward_kinematics, kinematics_ste
 from robodyn.solvers.robots.matrix_form import factorize
 from robodyn.solvers.robots.newton_euler import newton_euler
 from robodyn.solvers.robots.numbers import at_state, state_mapping, state_steps
-from robodyn.solvers.robots.simplify import readable, readable_matrix, vanishes
+from robodyn.solvers.robots.simplify import readable, readable_matrix
 from robodyn.solvers.robots.symbols import by_name, grouping_symbols, substitute
+from robodyn.solvers.robots.trig_zero import identically_zero
 from robodyn.solvers.steps import Note, Solution, Step
 
 __all__ = ["solve_robot", "DETAILED_MAX_JOINTS", "FORMS", "Wanted", "InverseDynamics"]
@@ -129,7 +130,7 @@ def solve_robot(exercise: Exercise, form: str = "auto") -> Solution:
             results["tau"] = tau
         results.update(_extra_terms(robot, wrench))
         if ne is not None and el_tau is not None:
-            agree = all(vanishes(a - b) for a, b in zip(ne.tau, el_tau))
+            agree = all(identically_zero(a - b) for a, b in zip(ne.tau, el_tau))
             results["methods_agree"] = agree
             notes.append(Note("note.methods_agree" if agree else "note.methods_differ"))
         if wanted.matrices or wanted.skew_symmetry:
