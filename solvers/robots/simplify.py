@@ -15,8 +15,8 @@ Only ``expand``, ``collect``, hashed pair merges (angle sums, s² + c² = 1) and
 ``simplify`` on big expressions), and coefficient simplification is cached. Each gives
 exactly sympy's answer, faster: ``expand`` runs in sparse polynomial arithmetic
 (:mod:`~robodyn.solvers.robots.expansion`), ``factor_terms`` caches its sub-results, and
-``factor`` is skipped where its answer is evident (content × common monomial × a sum
-proved irreducible); together about 2.5 times faster on a generic 3-joint arm.
+``factor``'s answer is found by gcds where a generator has degree 1
+(:mod:`~robodyn.solvers.robots.factoring`).
 """
 
 from __future__ import annotations
@@ -27,11 +27,11 @@ from typing import Iterable, Sequence
 import sympy as sp
 from sympy.core.exprtools import gcd_terms
 from sympy.core.mul import _keep_coeff
-from sympy.polys.polyutils import _sort_gens
 
 from robodyn.solvers.expressions.numbers import as_sympy
 from robodyn.solvers.expressions.trig import vanishes  # the one exact zero test, re-exported
 from robodyn.solvers.robots.expansion import expand_polynomial
+from robodyn.solvers.robots.factoring import factorization
 
 __all__ = ["readable", "readable_matrix", "simplify_trig", "combine_trig", "vanishes",
            "matrices_equal"]
@@ -148,69 +148,6 @@ def _degree(term: sp.Expr) -> int:
     return sum(int(e) for b, e in term.as_powers_dict().items() if not b.is_number)
 
 
-def _monomials(poly: sp.Expr) -> list[tuple[sp.Expr, dict]] | None:
-    """[(rational coefficient, {base: exponent})] of an expanded sum, or None."""
-    terms = []
-    for term in sp.Add.make_args(poly):
-        coefficient, rest = term.as_coeff_Mul()
-        if not coefficient.is_Rational:
-            return None
-        powers: dict = {}
-        for factor in sp.Mul.make_args(rest):
-            # An irrational constant (sqrt(3)) is a generator of its own, as factor sees it.
-            base, exponent = (factor, sp.S.One) if factor.is_number else factor.as_base_exp()
-            if not (exponent.is_Integer and exponent > 0):
-                return None
-            powers[base] = powers.get(base, 0) + int(exponent)
-        terms.append((coefficient, powers))
-    return terms
-
-
-def _irreducible(terms: list[tuple[sp.Expr, dict]]) -> bool:
-    """True when the polynomial of ``terms`` (no common monomial) surely has no factor:
-    some generator x has degree 1, p = A x + B, and A or B is one monomial that shares no
-    base with every term of the other; then gcd(A, B) = 1 and p = g h forces h constant.
-    False means "not known"."""
-    bases = set().union(*(powers for _, powers in terms))
-    for x in bases:
-        if any(powers.get(x, 0) > 1 for _, powers in terms):
-            continue
-        with_x = [powers for _, powers in terms if x in powers]
-        without = [powers for _, powers in terms if x not in powers]
-        for single, others in ((with_x, without), (without, with_x)):
-            if len(single) != 1:
-                continue
-            monomial = set(single[0]) - {x}
-            if all(any(base not in powers for powers in others) for base in monomial):
-                return True
-    return False
-
-
-def _evident_factorization(poly: sp.Expr) -> sp.Expr | None:
-    """``sympy.factor(poly)`` when it is evident: the sum left after taking out the rational
-    content and the common monomial is surely irreducible (:func:`_irreducible`); factor
-    then gives content × monomial × that sum, the content's sign making the leading
-    coefficient positive (sympy's generator order, lex). None when factor must decide."""
-    terms = _monomials(poly)
-    if terms is None or len(terms) < 2:
-        return None
-    content = sp.Rational(sp.igcd(*(abs(c.p) for c, _ in terms)),
-                          sp.ilcm(*(c.q for c, _ in terms)))
-    generators = _sort_gens(list(set().union(*(powers for _, powers in terms))))
-    leading = max(terms, key=lambda t: tuple(t[1].get(g, 0) for g in generators))
-    if leading[0] < 0:
-        content = -content
-    common = {base: min(powers.get(base, 0) for _, powers in terms) for base in terms[0][1]}
-    common = {base: e for base, e in common.items() if e > 0}
-    rest = [(c / content, {b: e - common.get(b, 0) for b, e in powers.items()
-                           if e - common.get(b, 0) > 0}) for c, powers in terms]
-    if not _irreducible(rest):
-        return None
-    monomial = sp.Mul(*(base ** e for base, e in common.items()))
-    primitive = sp.Add(*(c * sp.Mul(*(b ** e for b, e in powers.items())) for c, powers in rest))
-    return _keep_coeff(content, monomial * primitive)
-
-
 @lru_cache(maxsize=8192)
 def _factor_inner(poly: sp.Expr) -> sp.Expr:
     """Factor a small polynomial if that gives a shorter product (``L3² + 2 L3 l3 + l3²``).
@@ -223,7 +160,7 @@ def _factor_inner(poly: sp.Expr) -> sp.Expr:
         return poly
     if max(_degree(t) for t in poly.args) <= 1:
         return poly
-    factored = _evident_factorization(poly)
+    factored = factorization(poly)
     if factored is None:
         factored = sp.factor(poly)
     for factor in sp.Mul.make_args(factored):

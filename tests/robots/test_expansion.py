@@ -1,8 +1,8 @@
 """The readable path's fast algebra gives sympy's own answers, structure and all.
 
-expand_polynomial against sympy.expand, _factor_terms against sympy.factor_terms and
-_evident_factorization against sympy.factor (compared by srepr: the same tree, not merely
-equal values), on the kinds of expressions the dynamics produce and on those it hands back.
+expand_polynomial against sympy.expand and _factor_terms against sympy.factor_terms
+(compared by srepr: the same tree, not merely equal values), on the kinds of expressions
+the dynamics produce and on those it hands back. The factoring: tests/robots/test_factoring.py.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import pytest
 import sympy as sp
 
 from robodyn.solvers.robots.expansion import expand_polynomial
-from robodyn.solvers.robots.simplify import _evident_factorization, _factor_terms
+from robodyn.solvers.robots.simplify import _factor_terms
 
 a, b, x, y = sp.symbols("a b x y", positive=True)
 t1, t2, t3 = sp.symbols("theta1 theta2 theta3", real=True)
@@ -50,26 +50,3 @@ FACTORED = [
 @pytest.mark.parametrize("expr", FACTORED, ids=range(len(FACTORED)))
 def test_cached_factor_terms_is_sympy_factor_terms_structurally(expr):
     assert sp.srepr(_factor_terms(expr)) == sp.srepr(sp.factor_terms(expr))
-
-
-POLYNOMIALS = [
-    -a * s2 * c1 - x * s2 * c1 - y * c1 * sp.cos(t2),                   # -(...)*cos(theta1)
-    r3 * a * y / 2 - a * x / 2,                                          # a*(sqrt(3)*y - x)/2
-    2 * a * s2 + 2 * x * s2 + 2 * y * sp.cos(t2),
-    -a * b - a * x - a * y / 2 - r3 * a * s2 / 2,
-    a * x - b * y + x * y,
-    sp.Rational(3, 4) * a * b - sp.Rational(1, 2) * x,
-]
-
-
-@pytest.mark.parametrize("poly", POLYNOMIALS, ids=range(len(POLYNOMIALS)))
-def test_evident_factorization_is_sympy_factor_structurally(poly):
-    evident = _evident_factorization(sp.expand(poly))
-    assert evident is not None
-    assert sp.srepr(evident) == sp.srepr(sp.factor(sp.expand(poly)))
-
-
-def test_evident_factorization_leaves_real_factorizations_to_sympy():
-    # (a + b)(x + y) and a perfect square: no degree-1 generator proves them irreducible.
-    assert _evident_factorization(sp.expand((a + b) * (x + y))) is None
-    assert _evident_factorization(sp.expand((a + b) ** 2)) is None
