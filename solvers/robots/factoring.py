@@ -25,13 +25,14 @@ without converting expressions back and forth.
 from __future__ import annotations
 
 import sympy as sp
+from sympy.core.exprtools import decompose_power
 from sympy.core.mul import _keep_coeff
 from sympy.polys.domains import ZZ
 from sympy.polys.orderings import lex
 from sympy.polys.polyutils import _sort_gens
 from sympy.polys.rings import PolyRing
 
-__all__ = ["factorization", "monomials"]
+__all__ = ["factorization", "monomials", "common_terms"]
 
 
 def monomials(poly: sp.Expr) -> list[tuple[sp.Expr, dict]] | None:
@@ -107,3 +108,64 @@ def _as_expr(factor, generators: list[sp.Expr]) -> sp.Expr:
     return sp.Add(*(sp.Mul(sp.Integer(int(c)), *(sp.Pow(g, e) for g, e in zip(generators, m) if e))
                     for m, c in factor.items()))
 
+
+def common_terms(terms: list[sp.Expr]) -> sp.Expr | None:
+    """``gcd_terms(Add(*terms), isprimitive=True, clear=False, fraction=False)``: the sum
+    with what all its terms share taken out, or None when sympy must do it (fewer than two
+    terms, a denominator, a float).
+
+    The same steps as sympy's ``_gcd_terms`` -- each term split into a rational coefficient
+    and {base: exponent} by ``decompose_power`` (an ``Add`` base's content moved to the
+    coefficient), the coefficients' gcd and the bases' least exponents taken out, each term
+    and the common part written back by the same sympy operations -- on plain dictionaries
+    instead of its ``Term``/``Factors`` objects, which are most of its time here.
+    """
+    split = []
+    for term in (t for t in terms if t):   # sympy drops zero terms the same way
+        if not term.is_commutative:
+            return None
+        coefficient, factors = term.as_coeff_mul()
+        if not coefficient.is_Rational:
+            return None
+        powers: dict = {}
+        for factor in factors:
+            base, exponent = decompose_power(factor)
+            if exponent <= 0 or base.is_Number:   # a denominator, a float
+                return None
+            if base.is_Add:
+                content, base = base.primitive()
+                coefficient *= content ** exponent
+            powers[base] = powers.get(base, 0) + exponent
+        split.append((coefficient, powers))
+    if len(split) < 2:
+        return None
+    shared_number = split[0][0]
+    shared = dict(split[0][1])
+    for coefficient, powers in split[1:]:
+        shared_number = shared_number.gcd(coefficient)
+        shared = {b: min(e, powers[b]) for b, e in shared.items() if b in powers}
+    numerators = []
+    for coefficient, powers in split:
+        rest = {b: e - shared.get(b, 0) for b, e in powers.items() if e != shared.get(b, 0)}
+        numerators.append((coefficient / shared_number) * (_powers_expr(rest) / sp.S.One))
+    common = shared_number * (_powers_expr(shared) / sp.S.One)
+    numerator = sp.Add(*numerators)
+    number, factors = common.as_coeff_Mul()
+    if not number.is_Integer and numerator.is_Add:
+        n, d = number.as_numer_denom()
+        divided = numerator / d
+        if any(a.as_coeff_Mul()[0].is_Integer for a in divided.args):
+            numerator, number = divided, n
+    return _keep_coeff(number, factors * numerator / sp.S.One, clear=False)
+
+
+def _powers_expr(powers: dict) -> sp.Expr:
+    """``Factors(powers).as_expr()``."""
+    args = []
+    for base, exponent in powers.items():
+        if exponent != 1:
+            b, e = base.as_base_exp()
+            args.append(b ** _keep_coeff(sp.Integer(exponent), e))
+        else:
+            args.append(base)
+    return sp.Mul(*args)

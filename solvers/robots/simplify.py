@@ -31,7 +31,7 @@ from sympy.core.mul import _keep_coeff
 from robodyn.solvers.expressions.numbers import as_sympy
 from robodyn.solvers.expressions.trig import vanishes  # the one exact zero test, re-exported
 from robodyn.solvers.robots.expansion import expand_polynomial
-from robodyn.solvers.robots.factoring import factorization
+from robodyn.solvers.robots.factoring import common_terms, factorization
 
 __all__ = ["readable", "readable_matrix", "simplify_trig", "combine_trig", "vanishes",
            "matrices_equal"]
@@ -179,7 +179,8 @@ def _factor_terms(expr: sp.Expr) -> sp.Expr:
 
     The same recursion as sympy's (content and primitive part, a common -1 taken out,
     ``gcd_terms`` of the sums), but sympy's recursion re-walks every factored coefficient
-    each time it reappears inside a larger sum; here each subexpression is done once.
+    each time it reappears inside a larger sum; here each subexpression is done once, and
+    ``gcd_terms`` runs on dictionaries (:func:`~robodyn.solvers.robots.factoring.common_terms`).
     """
     if expr.is_Atom:
         return expr
@@ -197,8 +198,11 @@ def _factor_terms(expr: sp.Expr) -> sp.Expr:
             if exponent.is_Mul and exponent != sp.Mul(*exponent.args):
                 terms[k] = sp.Dummy()
                 special[terms[k]] = a
-        primitive = gcd_terms(sp.Add._from_args(terms), isprimitive=True, clear=False,
-                              fraction=False).xreplace(special)
+        shared = None if special else common_terms(terms)
+        if shared is None:
+            shared = gcd_terms(sp.Add._from_args(terms), isprimitive=True, clear=False,
+                               fraction=False).xreplace(special)
+        primitive = shared
     elif primitive.args:
         primitive = primitive.func(*[_factor_terms(a) for a in primitive.args])
     return _keep_coeff(content, primitive, clear=False, sign=True)
