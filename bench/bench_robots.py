@@ -8,8 +8,9 @@ Rows:
 - the generic RRR arm with a tool (exercises/robots/rrr-generic-tool.yaml: every length,
   offset, centre of mass and inertia product symbolic, a 30° twist), readable form, side by
   side with the same solve through sympy's own ``expand``, ``factor`` and ``factor_terms``
-  (the readable path before its sparse-polynomial expansion and cached factoring): the
-  solutions are identical, only the time differs;
+  and the quiet cross-check's other method computed by sympy (the readable path before its
+  sparse-polynomial algebra and exact ring cross-check): the solutions are identical, only
+  the time differs;
 - peer: sympy.physics.mechanics (Kane's method) on the planar elbow arm, for scale.
 
 Puma 560 data: Peter Corke's Robotics Toolbox for Python, ``roboticstoolbox/models/DH/
@@ -94,17 +95,29 @@ def _mechanics_planar_elbow():
 
 @contextmanager
 def _sympy_simplification():
-    """The readable path with sympy's own expand, factor and factor_terms (caches cleared)."""
-    from robodyn.solvers.robots import simplify
-    saved = (simplify.expand_polynomial, simplify._factor_terms, simplify._evident_factorization)
-    simplify.expand_polynomial, simplify._factor_terms = sp.expand, sp.factor_terms
-    simplify._evident_factorization = lambda poly: None
+    """The readable path as it was before its fast algebra: sympy's own expand, factor and
+    factor_terms (caches cleared), and the quiet cross-check by the other method in sympy,
+    compared with sympy's expand_trig (instead of the exact ring derivation)."""
+    from robodyn.solvers.expressions.trig import vanishes
+    from robodyn.solvers.robots import matrix_form, simplify, solver
+    from robodyn.solvers.robots.cross_check import Unreadable
+
+    def through_sympy(*args):
+        raise Unreadable
+
+    patches = [(simplify, "expand_polynomial", sp.expand), (simplify, "_factor_terms", sp.factor_terms),
+               (simplify, "factorization", lambda poly: None), (solver, "methods_agree", through_sympy),
+               (solver, "identically_zero", vanishes), (matrix_form, "identically_zero", vanishes)]
+    saved = [(module, name, getattr(module, name)) for module, name, _ in patches]
+    for module, name, value in patches:
+        setattr(module, name, value)
     for cached in (simplify._simplify_cached, simplify._factor_inner):
         cached.cache_clear()
     try:
         yield
     finally:
-        simplify.expand_polynomial, simplify._factor_terms, simplify._evident_factorization = saved
+        for module, name, value in saved:
+            setattr(module, name, value)
         for cached in (simplify._simplify_cached, simplify._factor_inner):
             cached.cache_clear()
 
@@ -140,7 +153,7 @@ def main() -> None:
                                                  ("dynamics", "matrices")), "cse").steps)),
         _timed("generic RRR arm + tool, symbolic, readable form (NE, quiet EL cross-check)",
                lambda: _generic_arm(False)),
-        _timed("  the same through sympy's expand/factor/factor_terms (the path before)",
+        _timed("  the same through sympy's expand/factor/factor_terms, sympy cross-check",
                lambda: _generic_arm(True)),
         _timed("peer: sympy.physics.mechanics Kane, planar 2R (M, forcing)",
                lambda: (_mechanics_planar_elbow(), "M, forcing")[1]),

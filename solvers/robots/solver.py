@@ -21,6 +21,7 @@ from typing import Protocol
 import sympy as sp
 
 from robodyn.solvers.exercise.model import Exercise, RobotProblem
+from robodyn.solvers.robots.cross_check import Unreadable, methods_agree
 from robodyn.solvers.robots.drive import drive_steps, drive_torque, friction_torque, motor_matrix, \
     tool_wrench_torque
 from robodyn.solvers.robots.euler_lagrange import energies, lagrange_equations
@@ -95,13 +96,9 @@ def solve_robot(exercise: Exercise, form: str = "auto") -> Solution:
 
     use_ne = method in ("newton-euler", "both") and wanted.tau
     use_el = method in ("euler-lagrange", "both") and wanted.tau
-    # The other method is computed too (quietly) when cheap, so that methods_agree is known.
-    check = detailed and wanted.tau
-    ne = newton_euler(robot, kin, detailed=detailed and use_ne) if use_ne or check else None
-    found = (energies(robot, kin, detailed=detailed)
-             if use_el or check or wanted.energies else None)
-    el_tau, el_steps = (lagrange_equations(robot, kin, found, detailed=detailed)
-                        if found is not None and wanted.tau else (None, ()))
+    ne = newton_euler(robot, kin, detailed=detailed) if use_ne else None
+    found = energies(robot, kin, detailed=detailed) if use_el or wanted.energies else None
+    el_tau, el_steps = lagrange_equations(robot, kin, found, detailed=detailed) if use_el else (None, ())
     grouping = grouping_symbols(robot)
     wrench = tool_wrench_torque(robot, kin) if wanted.tau else None
     wrench = readable_matrix(wrench, robot.qd, robot.qdd, grouping) if wrench is not None else None
@@ -129,8 +126,8 @@ def solve_robot(exercise: Exercise, form: str = "auto") -> Solution:
         if wanted.dynamics:
             results["tau"] = tau
         results.update(_extra_terms(robot, wrench))
-        if ne is not None and el_tau is not None:
-            agree = all(identically_zero(a - b) for a, b in zip(ne.tau, el_tau))
+        agree = _methods_agree(robot, kin, ne, el_tau, wrench, detailed)
+        if agree is not None:
             results["methods_agree"] = agree
             notes.append(Note("note.methods_agree" if agree else "note.methods_differ"))
         if wanted.matrices or wanted.skew_symmetry:
@@ -148,6 +145,30 @@ def solve_robot(exercise: Exercise, form: str = "auto") -> Solution:
 
     numeric, numeric_steps = _numbers(problem, results)
     return Solution(exercise, results, tuple(steps + numeric_steps), numeric, tuple(notes))
+
+
+def _methods_agree(robot, kin, ne, el_tau, wrench, detailed: bool) -> bool | None:
+    """Whether Newton-Euler and Euler-Lagrange give the same links' τ (None: not checked).
+
+    Both shown: their readable τ are compared. One shown (up to DETAILED_MAX_JOINTS joints):
+    the other is derived quietly in exact polynomial arithmetic and compared with it
+    (:mod:`~robodyn.solvers.robots.cross_check`); a robot outside that ring (floats, angle
+    offsets such as π/6) has the other method computed by sympy instead.
+    """
+    if ne is not None and el_tau is not None:
+        return all(identically_zero(a - b) for a, b in zip(ne.tau, el_tau))
+    if not detailed:
+        return None
+    shown, tau = ("newton-euler", ne.tau) if ne is not None else ("euler-lagrange", el_tau)
+    try:
+        return methods_agree(robot, kin, tau, shown, wrench)
+    except Unreadable:
+        if ne is None:
+            other = newton_euler(robot, kin, detailed=False).tau
+        else:
+            other = lagrange_equations(robot, kin, energies(robot, kin, detailed=False),
+                                       detailed=False)[0]
+        return all(identically_zero(a - b) for a, b in zip(tau, other))
 
 
 def _extra_terms(robot, wrench) -> dict:

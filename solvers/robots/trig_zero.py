@@ -42,30 +42,30 @@ from sympy.polys.rings import PolyRing
 
 from robodyn.solvers.expressions.trig import vanishes
 
-__all__ = ["identically_zero"]
+__all__ = ["identically_zero", "TrigPolynomials", "Unreadable"]
 
 
-class _Unreadable(Exception):
-    """A node outside the polynomial reading (inside this module only)."""
+class Unreadable(Exception):
+    """An expression outside the polynomial reading (the caller then asks sympy)."""
 
 
 @lru_cache(maxsize=4096)
 def _angle_combination(arg: sp.Expr) -> dict[sp.Symbol, int]:
     """{angle symbol: integer multiple} of a trig function's argument (2 (θ2 + θ3) too),
-    or _Unreadable."""
+    or Unreadable."""
     combination = {}
     for term, coefficient in sp.expand(arg).as_coefficients_dict().items():
         if not (term.is_Symbol and coefficient.is_Integer):
-            raise _Unreadable
+            raise Unreadable
         combination[term] = int(coefficient)
     return combination
 
 
-def _survey(expr: sp.Expr) -> tuple[set, set, set]:
-    """(free symbols, angle symbols, square roots) of ``expr``, or _Unreadable."""
+def _survey(exprs) -> tuple[set, set, set]:
+    """(free symbols, angle symbols, square roots) of ``exprs``, or Unreadable."""
     symbols, angles, roots = set(), set(), set()
     seen: set = set()
-    stack = [expr]
+    stack = list(exprs)
     while stack:
         e = stack.pop()
         if e in seen:
@@ -84,14 +84,25 @@ def _survey(expr: sp.Expr) -> tuple[set, set, set]:
         elif isinstance(e, (sp.sin, sp.cos)):
             angles.update(_angle_combination(e.args[0]))
         else:
-            raise _Unreadable
+            raise Unreadable
     if len(roots) > 1:
-        raise _Unreadable   # √2 √3 = √6: several roots are not independent generators
+        raise Unreadable   # √2 √3 = √6: several roots are not independent generators
     return symbols, angles, roots
 
 
-class _TrigPolynomials:
-    """The ring, and sin/cos of integer combinations of angles as its elements."""
+class TrigPolynomials:
+    """The ring of some expressions (:meth:`of`), sin/cos of integer combinations of their
+    angles as its elements, their reading (:meth:`read`), derivatives with respect to an
+    angle or a symbol (:meth:`derivative`) and the reduced form (:meth:`reduced_terms`)."""
+
+    @classmethod
+    def of(cls, exprs) -> "TrigPolynomials":
+        """The ring in which all of ``exprs`` (expressions or matrices) can be read; raises
+        Unreadable when one of them is outside the reading (see the module docstring)."""
+        flat = []
+        for e in exprs:
+            flat.extend(e if isinstance(e, sp.MatrixBase) else (e,))
+        return cls(*_survey(flat))
 
     def __init__(self, symbols: set, angles: set, roots: set):
         angles = sorted(angles, key=sp.default_sort_key)
@@ -160,6 +171,16 @@ class _TrigPolynomials:
 
         return value(expr)
 
+    def derivative(self, poly, variable: sp.Symbol):
+        """∂poly/∂variable: for an angle x, ∂/∂s_x · c_x - ∂/∂c_x · s_x (plus x itself)."""
+        result = self.ring.zero
+        if variable in self.sines:
+            s, c = self.generator[self.sines[variable]], self.generator[self.cosines[variable]]
+            result = poly.diff(s) * c - poly.diff(c) * s
+        if variable in self.generator:
+            result = result + poly.diff(self.generator[variable])
+        return result
+
     def reduced_terms(self, poly) -> dict:
         """``poly``'s terms modulo s² + c² = 1 (sine degree ≤ 1) and √n² = n."""
         terms: dict[tuple, object] = {}
@@ -201,8 +222,8 @@ def identically_zero(expr: sp.Expr) -> bool:
     if expr == 0:
         return True
     try:
-        polynomials = _TrigPolynomials(*_survey(expr))
+        polynomials = TrigPolynomials.of((expr,))
         poly = polynomials.read(expr)
-    except _Unreadable:
+    except Unreadable:
         return vanishes(expr)
     return not polynomials.reduced_terms(poly)
