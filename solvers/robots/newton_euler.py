@@ -58,6 +58,18 @@ def _vec(expr) -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix(expr)
 
 
+def _mul(A: sp.MatrixBase, B: sp.MatrixBase) -> sp.ImmutableMatrix:
+    """A B with each entry one ``Add`` of the products, as sympy's own product writes it.
+
+    sympy's matrix product asks ``0 * a == 0`` of every entry a (to guard against infinities),
+    which runs the assumptions system over the recursion's large expressions."""
+    rows = [[A[i, k] for k in range(A.cols)] for i in range(A.rows)]
+    cols = [[B[k, j] for k in range(B.rows)] for j in range(B.cols)]
+    return sp.ImmutableMatrix(A.rows, B.cols, [
+        sp.Add(*[a * b for a, b in zip(row, col) if a != 0 and b != 0])
+        for row in rows for col in cols])
+
+
 class _Recorder:
     """Computes a vector, tidies it and records the Step (substituted form if detailed)."""
 
@@ -123,7 +135,7 @@ class _Outward:
                  wd.cross(c) + w.cross(w.cross(c)) + vd)
         F = rec(f"{prefix}.outward.force", labels, times(link.mass, vc), link.mass * vc)
         N = rec(f"{prefix}.outward.moment", labels,
-                plus(times(I, wd), cross(w, times(I, w))), I * wd + w.cross(I * w))
+                plus(times(I, wd), cross(w, times(I, w))), _mul(I, wd) + w.cross(_mul(I, w)))
         for terms, value in ((self.omega, w), (self.omega_dot, wd), (self.v_dot, vd),
                              (self.vc_dot, vc), (self.F, F), (self.N, N)):
             terms.append(value)
@@ -149,21 +161,21 @@ def _outward_modified(robot: Robot, kin: Kinematics, rec: _Recorder) -> _Outward
         R, Rt, P = _link_frame(kin, k)
         if kind == "revolute":
             w_new = rec(f"ne.outward.omega.{kind}", labels,
-                        plus(times(sp.Transpose(R), w), times(q_d, Z)), Rt * w + q_d * Z)
+                        plus(times(sp.Transpose(R), w), times(q_d, Z)), _mul(Rt, w) + q_d * Z)
             wd_new = rec(f"ne.outward.omegadot.{kind}", labels,
                          plus(times(sp.Transpose(R), wd), cross(times(sp.Transpose(R), w), times(q_d, Z)),
                               times(q_dd, Z)),
-                         Rt * wd + (Rt * w).cross(q_d * Z) + q_dd * Z)
+                         _mul(Rt, wd) + _mul(Rt, w).cross(q_d * Z) + q_dd * Z)
             vd_new = rec(f"ne.outward.vdot.{kind}", labels,
                          times(sp.Transpose(R), plus(cross(wd, P), cross(w, cross(w, P)), vd)),
-                         Rt * (wd.cross(P) + w.cross(w.cross(P)) + vd))
+                         _mul(Rt, wd.cross(P) + w.cross(w.cross(P)) + vd))
         else:
-            w_new = rec(f"ne.outward.omega.{kind}", labels, times(sp.Transpose(R), w), Rt * w)
-            wd_new = rec(f"ne.outward.omegadot.{kind}", labels, times(sp.Transpose(R), wd), Rt * wd)
+            w_new = rec(f"ne.outward.omega.{kind}", labels, times(sp.Transpose(R), w), _mul(Rt, w))
+            wd_new = rec(f"ne.outward.omegadot.{kind}", labels, times(sp.Transpose(R), wd), _mul(Rt, wd))
             vd_new = rec(f"ne.outward.vdot.{kind}", labels,
                          plus(times(sp.Transpose(R), plus(vd, cross(wd, P), cross(w, cross(w, P)))),
                               times(2, cross(w_new, times(q_d, Z))), times(q_dd, Z)),
-                         Rt * (vd + wd.cross(P) + w.cross(w.cross(P)))
+                         _mul(Rt, vd + wd.cross(P) + w.cross(w.cross(P)))
                          + 2 * w_new.cross(q_d * Z) + q_dd * Z)
         w, wd, vd = w_new, wd_new, vd_new
         out.record(rec, "ne", labels, link, w, wd, vd)
@@ -178,26 +190,26 @@ def _outward_standard(robot: Robot, kin: Kinematics, rec: _Recorder) -> _Outward
     for k, link in enumerate(robot.links):
         labels, kind, q_d, q_dd = _labels(kin, k), link.joint, link.qd, link.qdd
         R, Rt, P = _link_frame(kin, k)
-        pstar = _vec(Rt * P)
+        pstar = _mul(Rt, P)
         if kind == "revolute":
             w_new = rec(f"ne.std.outward.omega.{kind}", labels,
-                        times(sp.Transpose(R), plus(w, times(q_d, Z))), Rt * (w + q_d * Z))
+                        times(sp.Transpose(R), plus(w, times(q_d, Z))), _mul(Rt, w + q_d * Z))
             wd_new = rec(f"ne.std.outward.omegadot.{kind}", labels,
                          times(sp.Transpose(R), plus(wd, cross(w, times(q_d, Z)), times(q_dd, Z))),
-                         Rt * (wd + w.cross(q_d * Z) + q_dd * Z))
+                         _mul(Rt, wd + w.cross(q_d * Z) + q_dd * Z))
             vd_new = rec(f"ne.std.outward.vdot.{kind}", labels,
                          plus(cross(wd_new, pstar), cross(w_new, cross(w_new, pstar)),
                               times(sp.Transpose(R), vd)),
-                         wd_new.cross(pstar) + w_new.cross(w_new.cross(pstar)) + Rt * vd)
+                         wd_new.cross(pstar) + w_new.cross(w_new.cross(pstar)) + _mul(Rt, vd))
         else:
-            w_new = rec(f"ne.std.outward.omega.{kind}", labels, times(sp.Transpose(R), w), Rt * w)
-            wd_new = rec(f"ne.std.outward.omegadot.{kind}", labels, times(sp.Transpose(R), wd), Rt * wd)
+            w_new = rec(f"ne.std.outward.omega.{kind}", labels, times(sp.Transpose(R), w), _mul(Rt, w))
+            wd_new = rec(f"ne.std.outward.omegadot.{kind}", labels, times(sp.Transpose(R), wd), _mul(Rt, wd))
             vd_new = rec(f"ne.std.outward.vdot.{kind}", labels,
                          plus(times(sp.Transpose(R), plus(vd, times(q_dd, Z))), cross(wd_new, pstar),
                               times(2, cross(w_new, times(sp.Transpose(R), times(q_d, Z)))),
                               cross(w_new, cross(w_new, pstar))),
-                         Rt * (vd + q_dd * Z) + wd_new.cross(pstar)
-                         + 2 * w_new.cross(Rt * (q_d * Z)) + w_new.cross(w_new.cross(pstar)))
+                         _mul(Rt, vd + q_dd * Z) + wd_new.cross(pstar)
+                         + 2 * w_new.cross(_mul(Rt, q_d * Z)) + w_new.cross(w_new.cross(pstar)))
         w, wd, vd = w_new, wd_new, vd_new
         out.record(rec, "ne.std", labels, link, w, wd, vd)
     return out
@@ -223,21 +235,21 @@ def _inward_modified(robot, kin, rec, F_all, N_all, tool):
         labels = {"i": i, "c": child}
         Tc = _child_transform(kin, k)
         R, P = rotation(Tc), translation(Tc)
-        f = rec("ne.inward.force", labels, plus(times(R, f_child), F_all[k]), R * f_child + F_all[k])
+        f = rec("ne.inward.force", labels, plus(times(R, f_child), F_all[k]), _mul(R, f_child) + F_all[k])
         needs_moment = link.joint == "revolute" or k > 0
         if needs_moment:
             n = rec("ne.inward.moment", labels,
                     plus(N_all[k], times(R, n_child), cross(link.com, F_all[k]), cross(P, times(R, f_child))),
-                    N_all[k] + R * n_child + link.com.cross(F_all[k]) + P.cross(R * f_child))
+                    N_all[k] + _mul(R, n_child) + link.com.cross(F_all[k]) + P.cross(_mul(R, f_child)))
         else:
             n = None
             rec.steps.append(Step("ne.inward.moment_not_needed", labels))
         if link.joint == "revolute":
-            t = (n.T * Z)[0]
+            t = _mul(n.T, Z)[0]
             rec.steps.append(Step("ne.inward.tau.revolute", labels,
                                   (times(sp.Transpose(n), Z), t) if rec.detailed else (t,)))
         else:
-            t = (f.T * Z)[0]
+            t = _mul(f.T, Z)[0]
             rec.steps.append(Step("ne.inward.tau.prismatic", labels,
                                   (times(sp.Transpose(f), Z), t) if rec.detailed else (t,)))
         f_all[k], n_all[k], tau[k] = f, n, t
@@ -253,10 +265,10 @@ def _inward_standard(robot, kin, rec, F_all, N_all, tool):
     Te = _child_transform(kin, n_links - 1)
     Re, Pe = rotation(Te), translation(Te)
     f_child = rec("ne.std.inward.tool_force", {"e": tool, "i": names[n_links - 1]},
-                  times(Re, robot.tool_force), Re * robot.tool_force)
+                  times(Re, robot.tool_force), _mul(Re, robot.tool_force))
     n_child = rec("ne.std.inward.tool_moment", {"e": tool, "i": names[n_links - 1]},
                   plus(times(Re, robot.tool_moment), cross(Pe, times(Re, robot.tool_force))),
-                  Re * robot.tool_moment + Pe.cross(Re * robot.tool_force))
+                  _mul(Re, robot.tool_moment) + Pe.cross(_mul(Re, robot.tool_force)))
     f_all, n_all, tau = [None] * n_links, [None] * n_links, [None] * n_links
     R = sp.ImmutableMatrix(sp.eye(3))
     for k in reversed(range(n_links)):
@@ -265,15 +277,15 @@ def _inward_standard(robot, kin, rec, F_all, N_all, tool):
         child = str(k + 2)
         labels = {"i": i, "c": child, "p": "0" if k == 0 else names[k - 1]}
         Ri = rotation(kin.link_T[k])
-        pstar = _vec(Ri.T * translation(kin.link_T[k]))
-        f = rec("ne.std.inward.force", labels, plus(times(R, f_child), F_all[k]), R * f_child + F_all[k])
+        pstar = _mul(Ri.T, translation(kin.link_T[k]))
+        f = rec("ne.std.inward.force", labels, plus(times(R, f_child), F_all[k]), _mul(R, f_child) + F_all[k])
         n = rec("ne.std.inward.moment", labels,
                 plus(times(R, n_child), cross(pstar, times(R, f_child)),
                      cross(plus(pstar, link.com), F_all[k]), N_all[k]),
-                R * n_child + pstar.cross(R * f_child) + (pstar + link.com).cross(F_all[k]) + N_all[k])
-        axis = _vec(Ri.T * Z)   # z_{i-1} seen in frame i
+                _mul(R, n_child) + pstar.cross(_mul(R, f_child)) + (pstar + link.com).cross(F_all[k]) + N_all[k])
+        axis = _mul(Ri.T, Z)   # z_{i-1} seen in frame i
         acting = n if link.joint == "revolute" else f
-        t = (acting.T * axis)[0]
+        t = _mul(acting.T, axis)[0]
         rec.steps.append(Step(f"ne.std.inward.tau.{link.joint}", labels,
                               (times(sp.Transpose(acting), times(sp.Transpose(Ri), Z)), t)
                               if rec.detailed else (t,)))
