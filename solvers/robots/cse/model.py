@@ -28,6 +28,8 @@ How:
   in j, k, so C(q, q̇) e_j = Σ_k Γ_ijk q̇_k = B(q̇, e_j), the symmetric bilinear form with
   B(a, a) = V(a). Running the recursion with two velocities (a, b) and every quadratic
   velocity product symmetrised (ω×Iω -> ½(ω_a×Iω_b + ω_b×Iω_a), ...) computes exactly B.
+- τ's block goes through the post-pass :func:`~robodyn.solvers.robots.cse.optimize.optimized`
+  (inlining, factoring, shared products, each kept only where it lowers the count).
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ from typing import Mapping
 import sympy as sp
 
 from robodyn.solvers.exercise.model import Robot
+from robodyn.solvers.robots.cse.optimize import optimized
 from robodyn.solvers.robots.cse.program import ZERO3, CSEBlock, Program
 from robodyn.solvers.robots.cse.recursion import Chain
 from robodyn.solvers.robots.drive import drive_torque
@@ -87,7 +90,7 @@ def fast_tau(robot: Robot, values: Mapping[sp.Symbol, sp.Expr] = MappingProxyTyp
     """τ(q, q̇, q̈) alone (gravity, tool wrench and drive train included), as one CSE block."""
     robot, chain, minus_g, has_wrench = _prepared(robot, values)
     tau = _with_drive(robot, chain.rne(robot.qd, None, robot.qdd, minus_g, has_wrench))
-    return chain.program.block(sp.Matrix(tau))
+    return optimized(chain.program.block(sp.Matrix(tau)))
 
 
 def _with_drive(robot: Robot, tau: list) -> list:
@@ -118,10 +121,12 @@ def fast_model(robot: Robot, values: Mapping[sp.Symbol, sp.Expr] = MappingProxyT
     for j in range(n):
         unit = [sp.S.One if i == j else sp.S.Zero for i in range(n)]
         C[:, j] = sp.Matrix(chain.rne(qd, unit, zeros, ZERO3, False))
-    blocks = [program.block(sp.Matrix(tau)), program.block(M), program.block(C),
+    blocks = [optimized(program.block(sp.Matrix(tau))), program.block(M), program.block(C),
               program.block(sp.Matrix(G))]
     wrench_block = program.block(sp.Matrix(wrench)) if wrench is not None else None
-    free = set().union(*(block.symbols_read() for block in blocks + [wrench_block] if block))
-    parameters = tuple(sorted((s for s in free - inputs if not program.is_temp(s)),
+    present = [block for block in blocks + [wrench_block] if block]
+    free = set().union(*(block.symbols_read() for block in present))
+    temps = {temp for block in present for temp, _ in block.assignments}
+    parameters = tuple(sorted((s for s in free - inputs - temps),
                               key=lambda s: s.name))
     return CSEModel(q, qd, qdd, parameters, *blocks, tool_wrench_torque=wrench_block)
