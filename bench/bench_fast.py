@@ -4,7 +4,8 @@ Robots: Puma 560 (standard DH), Stanford arm (standard DH, prismatic joint 3), F
 Panda (modified DH, 7 joints, flange as tool), all with numeric geometry and inertia and
 symbolic q, q̇, q̈ (exercises/robots/*.yaml). Work timed:
 - robodyn: ``fast_tau`` (τ alone) and ``fast_model`` (τ, M, C Christoffel, G);
-  operations = sympy count_ops over the assignments + outputs, after CSE;
+  operations = sympy count_ops over the assignments + outputs, after CSE; τ's count is shown
+  as "recursion -> after the post-pass" (``solvers/robots/cse/optimize.py``);
 - Robotics Toolbox ``rne_python`` with sympy symbols for q, q̇, q̈ (τ only; motor inertia
   and friction zeroed so it is the same rigid-body problem), then ``sympy.cse`` on it;
 - sympy.physics.mechanics ``KanesMethod`` on the same DH chain (τ = -(Fr + Fr*)).
@@ -29,8 +30,12 @@ def _exercise(name: str):
 
 
 def robodyn_run(name: str) -> dict:
-    from robodyn.solvers.robots.cse.model import fast_model, fast_tau
+    import sympy as sp
+    from robodyn.solvers.robots.cse.model import _prepared, _with_drive, fast_model, fast_tau
     problem = _exercise(name).problem
+    robot, chain, minus_g, wrench = _prepared(problem.robot, problem.values)
+    recursion = chain.program.block(sp.Matrix(_with_drive(
+        robot, chain.rne(robot.qd, None, robot.qdd, minus_g, wrench))))
     start = time.perf_counter()
     tau = fast_tau(problem.robot, problem.values)
     tau_time = time.perf_counter() - start
@@ -38,6 +43,7 @@ def robodyn_run(name: str) -> dict:
     model = fast_model(problem.robot, problem.values)
     all_time = time.perf_counter() - start
     return {"tau_time": tau_time, "all_time": all_time, "tau_ops": tau.operations(),
+            "recursion_tau_ops": recursion.operations(),
             "M_ops": model.M.operations(), "C_ops": model.C.operations(),
             "G_ops": model.G.operations()}
 
@@ -163,7 +169,7 @@ def main() -> None:
         ours = robodyn_run(name)
         ours = robodyn_run(name)   # second run: sympy's caches warm, as in a session
         print(f"| {name} | {tools[name]} | robodyn | {ours['tau_time']:.3f} s | {ours['all_time']:.3f} s "
-              f"| {ours['tau_ops']} | {ours['M_ops']}/{ours['C_ops']}/{ours['G_ops']} | 1 |")
+              f"| {ours['recursion_tau_ops']} -> {ours['tau_ops']} | {ours['M_ops']}/{ours['C_ops']}/{ours['G_ops']} | 1 |")
         if args.no_peers:
             continue
         for label, target in (("RTB rne_python + cse", rtb_run), ("sympy KanesMethod", kane_run)):

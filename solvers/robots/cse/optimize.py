@@ -12,7 +12,8 @@ never make the program worse), repeated until none applies:
 
 - **inlining** a temporary into the assignments that read it, when the readers absorb it
   for less than it costs: ``t = 0.5 x`` read as ``3 t`` becomes ``1.5 x``; a sum read once
-  under a number folds the number into its terms;
+  under a number folds the number into its terms; first of all, a temporary read once goes
+  into its reader whenever that costs nothing, so that the sums it joins can be factored;
 - **factoring** a common factor out of terms of one sum: ``a x + a y`` -> ``a (x + y)``
   (a symbol stays in the expression; a number needs its own temporary ``x + y``, since
   sympy distributes numbers over sums);
@@ -35,10 +36,17 @@ from robodyn.solvers.robots.cse.program import CSEBlock, floated
 __all__ = ["optimized"]
 
 
+def _below_zero(number: sp.Expr) -> bool:
+    """number < 0 without sympy's assumption system (slow) for the usual Rationals."""
+    if number.is_Rational:
+        return number.p < 0
+    return bool(number.is_negative)
+
+
 def _negative(term: sp.Expr) -> bool:
     if term.is_Number:
-        return term.is_negative
-    return term.is_Mul and term.args[0].is_Number and term.args[0].is_negative
+        return _below_zero(term)
+    return term.is_Mul and term.args[0].is_Number and _below_zero(term.args[0])
 
 
 def _cost(expr: sp.Expr, alone: bool = True) -> int:
@@ -50,7 +58,7 @@ def _cost(expr: sp.Expr, alone: bool = True) -> int:
     if expr.is_Symbol:
         return 0
     if expr.is_number:
-        return 1 if expr.is_Integer and expr.is_negative and alone else 0
+        return 1 if expr.is_Integer and expr.p < 0 and alone else 0
     if expr.is_Add:
         negative = [_negative(t) for t in expr.args]
         return len(expr.args) - 1 + all(negative) + \
@@ -63,7 +71,7 @@ def _cost(expr: sp.Expr, alone: bool = True) -> int:
             else:
                 factors.append(factor)
         negation = 0
-        if coefficient.is_negative:
+        if _below_zero(coefficient):
             negation, coefficient = 1, -coefficient
         count = len(factors) + (coefficient != 1)
         return negation + count - 1 + sum(_cost(f) for f in factors)
@@ -126,6 +134,22 @@ class _Straight:
         return CSEBlock(tuple((t, self.expr[t]) for t in self.order), self.outputs)
 
 
+def _inline_single(program: _Straight) -> None:
+    """Every temporary read by one assignment only goes into it when that costs nothing:
+    the sums it joins are then open to factoring and sharing (``t = a x + b`` read as
+    ``t + a y`` becomes ``a x + a y + b``, then ``a (x + y) + b``)."""
+    for temp in list(program.order):
+        readers = program.readers[temp]
+        if temp in program.pinned or len(readers) != 1:
+            continue
+        (reader,) = readers
+        new = program.expr[reader].xreplace({temp: program.expr[temp]})
+        cost = _cost(new)
+        if cost <= program.cost[temp] + program.cost[reader]:
+            program.set(reader, new, cost)
+            program.remove(temp)
+
+
 def _inline(program: _Straight) -> bool:
     changed = False
     for temp in list(program.order):
@@ -143,6 +167,11 @@ def _inline(program: _Straight) -> bool:
             program.remove(temp)
             changed = True
     return changed
+
+
+def _all_negative(expr: sp.Expr) -> bool:
+    terms = expr.args if expr.is_Add else (expr,)
+    return all(_negative(t) for t in terms)
 
 
 def _scaled(expr: sp.Expr) -> bool:
@@ -195,7 +224,9 @@ def _best_factoring(program: _Straight, temp: sp.Symbol, expr: sp.Add):
             continue
         inner = sp.Add(*(terms[i] / factor for i in members))
         rest = [terms[i] for i in range(len(terms)) if i not in members]
-        new = sp.Add(sp.Mul(factor, inner), *rest)
+        # -a x - a y -> -(a (x + y)): a subtraction, not a negated sum.
+        product = -sp.Mul(factor, -inner) if _all_negative(inner) else sp.Mul(factor, inner)
+        new = sp.Add(product, *rest)
         gain = old - _cost(new)
         if gain > best_gain:
             best, best_gain = (new, None), gain
@@ -270,6 +301,7 @@ def optimized(block: CSEBlock, prefix: str = "xo") -> CSEBlock:
     """``block`` rewritten by inlining, factoring and sharing while each lowers the count;
     new temporaries are ``prefix`` + a number (a prefix no symbol of ``block`` uses)."""
     program = _Straight(block, _free_prefix(block, prefix))
+    _inline_single(program)
     while _inline(program) | _factor(program) | _share(program):
         _drop_aliases(program)
     return program.block()

@@ -32,6 +32,7 @@ import sympy as sp
 
 from robodyn.solvers.robots.cse.program import ZERO3, Program, Vec, add, cross, cross_z, matTvec, \
     matvec, scale
+from robodyn.solvers.robots.cse.shoulder import dot, projected_moment, shoulder_end
 from robodyn.solvers.robots.dh import dh_transform
 from robodyn.solvers.exercise.model import Robot
 
@@ -144,6 +145,8 @@ class Chain:
         f_last = matvec(Re, f_tool)
         self.tool_force = program.vec(f_last)
         self.tool_moment = program.vec(add(matvec(Re, n_tool), cross(pe, f_last)))
+        self.force_unit = _force_unit(self.links)
+        self.numeric_geometry = _numeric_geometry(self.links)
 
     def rne(self, qa: Sequence[sp.Expr], qb: Sequence[sp.Expr] | None, qdd: Sequence[sp.Expr],
             base_acc: Vec, tool_wrench: bool, first: int = 0) -> list[sp.Expr]:
@@ -154,16 +157,28 @@ class Chain:
         ``qb`` = e_j the result is column j of the Christoffel matrix C).
         """
         name, vec = self.program.name, self.program.vec
+        # Forces are carried in units of κ (see _force_unit): f/κ, levers κ p.
+        unit = self.force_unit if not tool_wrench or all(e.is_number for e in self.tool_force) \
+            else sp.S.One
         same = qb is None
         qb = qa if same else qb
         wa = wb = dw = ZERO3
-        dv = vec(base_acc)
+        # v̇ in units of λ, the base acceleration's first nonzero component (gravity: its
+        # sines and cosines times g are not formed); U p/λ, MS λ, m λ take it back.
+        lam = next((e for e in base_acc if e != 0), sp.S.One) if self.numeric_geometry \
+            else sp.S.One
+        lam = lam if lam.is_Number else sp.S.One
+        dv = vec(scale(1 / lam, base_acc))
         U = None   # the parent's U; None for the fixed base
         history: list[tuple[Vec, Vec, Vec]] = []   # (wa, wb, dw) per link
         forces: list[tuple[Vec, Vec]] = []
+        # The shoulder (see shoulder.py): its links carry n along z and the first axis only.
+        shoulder = shoulder_end(self.links) if same else -1
+        axes: list[Vec] = [Z]   # the first joint's axis in each shoulder frame
+        along: dict[int, tuple[sp.Expr, sp.Expr]] = {}   # shoulder link: (z · N, a · N)
         for k, body in enumerate(self.links):
             R, p = body.R, body.p
-            reach = dv if U is None else vec(add(dv, _matvec_named(name, U, p)))
+            reach = dv if U is None else vec(add(dv, _matvec_named(name, U, scale(1 / lam, p))))
             dv = vec(matTvec(R, reach))
             if body.grouped is not None:
                 # Rotational state straight from the grandparent, rate q̇_j + q̇_k.
@@ -187,10 +202,19 @@ class Chain:
                 wa, wb = wa_in, wb_in
                 coriolis = scale(2 * qa[k], cross_z(wa)) if same else \
                     add(scale(qb[k], cross_z(wa)), scale(qa[k], cross_z(wb)))
-                dv = vec(add(dv, coriolis, scale(qdd[k], Z)))
+                dv = vec(add(dv, scale(1 / lam, coriolis), scale(qdd[k] / lam, Z)))
                 dw = vec(dw_in)
             history.append((wa, wb, dw))
             U = _u_matrix(name, dw, wa, wb, same)
+            if 1 <= k <= shoulder:
+                # a_k = R_kᵀ a_{k-1}; a grouped link's R_{k-1} R_k from frame k - 2 (c23).
+                axes.append(vec(matTvec(body.grouped, axes[k - 2]) if body.grouped is not None
+                                and k >= 2 else matTvec(R, axes[k - 1])))
+                rate = name(sum(qa[1:k + 1], sp.S.Zero))
+                along[k] = projected_moment(name, body, wa, dw, dv, axes[k], rate, qa[0], lam)
+                F = ZERO3 if body.massless or body.axial else _force(name, body, dv, U, unit, lam)
+                forces.append((F, None, None))
+                continue
             if body.massless:
                 forces.append((ZERO3, ZERO3, None))
                 continue
@@ -198,13 +222,12 @@ class Chain:
                 parent = history[k - 1] if k else (ZERO3, ZERO3, ZERO3)
                 forces.append(_axial_wrench(name, body, wa, wb, dw, parent, same))
                 continue
-            F = vec(add(scale(body.mass, dv), _matvec_named(name, U, body.MS)))
-            Jwa = vec(matvec(body.J, wa))
-            gyro = cross(wa, Jwa) if same else \
-                scale(HALF, add(cross(wa, vec(matvec(body.J, wb))), cross(wb, Jwa)))
-            N = vec(add(matvec(body.J, dw), gyro, cross(body.MS, dv)))
+            F = _force(name, body, dv, U, unit, lam)
+            N = vec(add(matvec(body.J, dw), _gyroscopic(name, body.J, wa, wb, same),
+                        cross(scale(lam, body.MS), dv)))
             forces.append((F, N, None))
-        f, n = (self.tool_force, self.tool_moment) if tool_wrench else (ZERO3, ZERO3)
+        f, n = (scale(1 / unit, self.tool_force), self.tool_moment) if tool_wrench else \
+            (ZERO3, ZERO3)
         R = p = None   # the child's placement; None while the child is the tool frame
         carried = ZERO3   # the child's own moment already in this frame (an axial child)
         tau: list[sp.Expr] = [sp.S.Zero] * len(self.links)
@@ -215,11 +238,28 @@ class Chain:
                 f_in, n_in = f, n
             else:
                 f_in = vec(matvec(R, f))
-                n_in = add(matvec(R, n), cross(p, f_in), carried)
+                if k + 1 in along and k in along:   # n is (z · n, a · n) of link k + 1
+                    n_in = tuple(m + e for m, e in zip(n, _shoulder_levers(
+                        scale(unit, p), R, f, axes[k], axes[k + 1])))
+                elif k + 1 in along:   # z_0 · R n = a_1 · n
+                    n_in = (n[1] + cross(scale(unit, p), f_in)[2],)
+                else:
+                    n_in = add(matvec(R, n), cross(scale(unit, p), f_in), carried)
             f = vec(add(f_in, F))
-            if in_parent is None:
+            if k in along:
+                N_z, N_a = along[k]
+                if len(n_in) == 2:
+                    n = (name(N_z + n_in[0]), name(N_a + n_in[1]))
+                else:   # the shoulder's last link: the child's moment as a vector
+                    n_in = vec(n_in)
+                    n = (name(N_z + n_in[2]), name(N_a + dot(axes[k], n_in)))
+                tau[k] = n[0]
+                carried = ZERO3
+            elif k + 1 in along and R is not None:   # link 0 below the shoulder: only z · n
+                tau[k] = _sum_named(name, n_in[0], N[2])
+            elif in_parent is None:
                 n = vec(add(n_in, N))
-                tau[k] = n[2] if body.revolute else f[2]
+                tau[k] = n[2] if body.revolute else name(unit * f[2])
                 carried = ZERO3
             else:   # n = n_in + N, with R N handed to the parent ready-made
                 n = vec(n_in)
@@ -227,6 +267,49 @@ class Chain:
                 carried = in_parent
             R, p = body.R, body.p
         return tau[first:]
+
+
+def _numeric_geometry(links: list[RecursionLink]) -> bool:
+    return all(e.is_number for body in links for e in body.p)
+
+
+def _force_unit(links: list[RecursionLink]) -> sp.Expr:
+    """κ, a number: the backward pass carries f/κ, so that the first force it meets, the
+    last link's F = m v̇ + U MS with one parameter set to 1, costs no multiplication
+    (the Puma's wrist: F_5 = U e_y instead of MY_5 U e_y). f is only rotated, added and
+    crossed with the numeric p (κ p is one number), and τ = κ f_z for a slider. 1 when a
+    p is symbolic (κ p would cost products) or the link's parameters are not numbers."""
+    if not _numeric_geometry(links):
+        return sp.S.One
+    for body in reversed(links):
+        if body.massless or body.axial:
+            continue
+        for parameter in (body.mass, *body.MS):
+            if parameter != 0:
+                return parameter if parameter.is_Number else sp.S.One
+    return sp.S.One
+
+
+def _force(name, body: RecursionLink, dv: Vec, U: Matrix3, unit: sp.Expr, lam: sp.Expr) -> Vec:
+    """F/κ = (m λ/κ) (v̇/λ) + U (MS/κ), components named."""
+    MS = tuple(e / unit for e in body.MS)
+    return tuple(name(e) for e in add(scale(body.mass * lam / unit, dv),
+                                      _matvec_named(name, U, MS)))
+
+
+def _shoulder_levers(p: Vec, R: Matrix3, f: Vec, axis: Vec, child_axis: Vec) -> tuple:
+    """(z · (p × R f), a · (p × R f)) for a rotation R about z, from f in the child's frame.
+
+    a · (p × R f) = (Rᵀ (a × p)) · f, and with b = z × a (Rᵀ b = b_child, Rᵀ z = z):
+    Rᵀ (a × p) = -p_z b_child + a_z e + (a × p)_z z, e = Rᵀ (z × p); z · (p × R f) = e · f.
+    So R f is not formed for the levers (the Puma's shoulder: no rotation at all).
+    """
+    e = matTvec(R, (-p[1], p[0], sp.S.Zero))
+    along_z = dot(e, f)
+    child_b = (-child_axis[1], child_axis[0], sp.S.Zero)
+    w_z = axis[0] * p[1] - axis[1] * p[0]
+    along_axis = -p[2] * dot(child_b, f) + axis[2] * along_z + w_z * f[2]
+    return along_z, along_axis
 
 
 def _sum_named(name, a: sp.Expr, b: sp.Expr) -> sp.Expr:
@@ -301,6 +384,33 @@ def _matvec_named(name, U: Matrix3, v: Vec) -> Vec:
                  for i in range(3))
 
 
+def _gyroscopic(name, J: Matrix3, wa: Vec, wb: Vec, same: bool) -> Vec:
+    """ω × (J ω), or its symmetrised ½(ω_a × J ω_b + ω_b × J ω_a).
+
+    A diagonal J (the wrist links of most arms) takes Euler's form, whose products of ω
+    components are the ones U names: (ω × Jω)_x = (J_zz - J_yy) ω_y ω_z, and so on.
+    """
+    if all(J[i][j] == 0 for i in range(3) for j in range(3) if i != j):
+        gyro = []
+        for i in range(3):
+            j, k = (i + 1) % 3, (i + 2) % 3
+            difference = J[k][k] - J[j][j]
+            gyro.append(difference * _omega_product(name, wa, wb, same, j, k)
+                        if difference != 0 else sp.S.Zero)
+        return tuple(gyro)
+    Jwa = tuple(name(e) for e in matvec(J, wa))
+    if same:
+        return cross(wa, Jwa)
+    return scale(HALF, add(cross(wa, tuple(name(e) for e in matvec(J, wb))), cross(wb, Jwa)))
+
+
+def _omega_product(name, wa: Vec, wb: Vec, same: bool, i: int, j: int) -> sp.Expr:
+    """ω_i ω_j, or ½(a_i b_j + a_j b_i) when polarised, named once."""
+    if same:
+        return name(wa[i] * wa[j])
+    return name(HALF * (wa[i] * wb[j] + wa[j] * wb[i]))
+
+
 def _u_matrix(name, dw: Vec, wa: Vec, wb: Vec, same: bool) -> Matrix3:
     """U = ω̇̃ + ω̃ω̃, or with ω̃_a ω̃_b symmetrised; products of ω components named once.
 
@@ -308,9 +418,7 @@ def _u_matrix(name, dw: Vec, wa: Vec, wb: Vec, same: bool) -> Matrix3:
     ½(a_i b_j + a_j b_i) off the diagonal and -(a_j b_j + a_k b_k) on it.
     """
     def prod(i, j):
-        if same:
-            return name(wa[i] * wa[j])
-        return name(HALF * (wa[i] * wb[j] + wa[j] * wb[i]))
+        return _omega_product(name, wa, wb, same, min(i, j), max(i, j))
 
     skew = ((0, -dw[2], dw[1]), (dw[2], 0, -dw[0]), (-dw[1], dw[0], 0))
     rows = []

@@ -39,6 +39,25 @@ def test_a_common_factor_comes_out_of_a_sum():
     assert sp.expand(block.expanded()[0] - (a * x + a * y + b)) == 0
 
 
+def test_a_negative_common_factor_comes_out_as_a_subtraction():
+    # b - a x - a y: 2 MUL + 2 SUB -> b - a (x + y): MUL + ADD + SUB, not a negated sum.
+    program = Program("t")
+    s = program.name(b - a * x - a * y)
+    block = optimized(program.block(sp.Matrix([s])))
+    assert block.operations() == 3
+    assert sp.expand(block.expanded()[0] - (b - a * x - a * y)) == 0
+
+
+def test_a_temporary_read_once_joins_its_reader_where_a_factor_then_comes_out():
+    # t = a x + b read as t + a y: 2 + 2 operations -> a (x + y) + b: 3.
+    program = Program("t")
+    t = program.name(a * x + b)
+    u = program.name(t + a * y)
+    block = optimized(program.block(sp.Matrix([u])))
+    assert block.operations() == 3 and len(block.assignments) == 1
+    assert sp.expand(block.expanded()[0] - (a * x + a * y + b)) == 0
+
+
 def test_a_common_number_gets_a_temporary_for_the_sum_it_multiplies():
     # 0.3 x + 0.3 y - 0.7 z: 3 MUL + 2 ADD -> t = x + y; 0.3 t - 0.7 z: 1 ADD + 2 MUL + 1 SUB.
     program = Program("t")
