@@ -21,6 +21,16 @@ Two consecutive revolute joints with parallel axes (zero twist between them, as 
 2 and 3) are grouped: the second link's rotational quantities come straight from the first
 link's parent through RotX(α) RotZ(θ_j + θ_k), with cos(θ_j + θ_k) = c_j c_k - s_j s_k,
 the c23 of the textbooks.
+
+Further customizations, each an identity of the recursion (same τ, M, C, G):
+- the shoulder (link 1 and the zero-twist links after it) carries its moments along z and
+  the first joint's axis only (:mod:`robodyn.solvers.robots.cse.shoulder`);
+- a diagonal J (the wrist links) takes Euler's form of ω × Jω, from the products U names;
+- forces are carried in units of κ, a parameter of the last link with a force (its F has
+  no multiplication by κ), and v̇ in units of λ, the base acceleration's nonzero component
+  (g: gravity needs no sines times g); κ p, λ MS, m λ/κ and p/λ are single numbers.
+The parameters moved by the base-parameter regrouping are in
+:mod:`robodyn.solvers.robots.cse.base_parameters`.
 """
 
 from __future__ import annotations
@@ -32,7 +42,9 @@ import sympy as sp
 
 from robodyn.solvers.robots.cse.program import ZERO3, Program, Vec, add, cross, cross_z, matTvec, \
     matvec, scale
-from robodyn.solvers.robots.cse.shoulder import dot, projected_moment, shoulder_end
+from robodyn.solvers.robots.cse.base_parameters import regrouped
+from robodyn.solvers.robots.cse.shoulder import dot, projected_moment, shoulder_end, \
+    shoulder_levers
 from robodyn.solvers.robots.dh import dh_transform
 from robodyn.solvers.exercise.model import Robot
 
@@ -123,7 +135,7 @@ class Chain:
                                 for row in _product(previous_rot, raw))
             geometry.append((revolute, R, p, grouped))
             previous, previous_rot = link, (raw if revolute else None)
-        for (revolute, R, p, grouped), (m, MS, J) in zip(geometry, _regrouped(raw_inertia)):
+        for (revolute, R, p, grouped), (m, MS, J) in zip(geometry, regrouped(raw_inertia)):
             self.links.append(RecursionLink(revolute, R, p, m, program.vec(MS),
                                     tuple(program.vec(J[i, j] for j in range(3))
                                           for i in range(3)), grouped))
@@ -239,7 +251,7 @@ class Chain:
             else:
                 f_in = vec(matvec(R, f))
                 if k + 1 in along and k in along:   # n is (z · n, a · n) of link k + 1
-                    n_in = tuple(m + e for m, e in zip(n, _shoulder_levers(
+                    n_in = tuple(m + e for m, e in zip(n, shoulder_levers(
                         scale(unit, p), R, f, axes[k], axes[k + 1])))
                 elif k + 1 in along:   # z_0 · R n = a_1 · n
                     n_in = (n[1] + cross(scale(unit, p), f_in)[2],)
@@ -297,21 +309,6 @@ def _force(name, body: RecursionLink, dv: Vec, U: Matrix3, unit: sp.Expr, lam: s
                                       _matvec_named(name, U, MS)))
 
 
-def _shoulder_levers(p: Vec, R: Matrix3, f: Vec, axis: Vec, child_axis: Vec) -> tuple:
-    """(z · (p × R f), a · (p × R f)) for a rotation R about z, from f in the child's frame.
-
-    a · (p × R f) = (Rᵀ (a × p)) · f, and with b = z × a (Rᵀ b = b_child, Rᵀ z = z):
-    Rᵀ (a × p) = -p_z b_child + a_z e + (a × p)_z z, e = Rᵀ (z × p); z · (p × R f) = e · f.
-    So R f is not formed for the levers (the Puma's shoulder: no rotation at all).
-    """
-    e = matTvec(R, (-p[1], p[0], sp.S.Zero))
-    along_z = dot(e, f)
-    child_b = (-child_axis[1], child_axis[0], sp.S.Zero)
-    w_z = axis[0] * p[1] - axis[1] * p[0]
-    along_axis = -p[2] * dot(child_b, f) + axis[2] * along_z + w_z * f[2]
-    return along_z, along_axis
-
-
 def _sum_named(name, a: sp.Expr, b: sp.Expr) -> sp.Expr:
     return name(add((a,), (b,))[0])
 
@@ -333,44 +330,6 @@ def _axial_wrench(name, body: RecursionLink, wa: Vec, wb: Vec, dw: Vec,
                                        scale(wa[2], cross(parent[1], axis))))
     in_parent = tuple(name(e) for e in add(turning, scale(spin_acc, axis)))
     return ZERO3, (sp.S.Zero, sp.S.Zero, spin_acc), in_parent   # only N_z is read here (τ)
-
-
-def _regrouped(links: list) -> list[tuple[sp.Expr, sp.Matrix, sp.Matrix]]:
-    """(m, MS, J) per link after moving what a joint cannot feel onto the link before it.
-
-    ``links`` holds [m, MS, J, T, revolute] per link, about its joint-frame origin, T the
-    placement in the parent's joint frame. A revolute joint about z cannot feel a part of
-    its link that is symmetric about z and has no inertia about z -- mass m, first moment
-    (0, 0, MS_z), inertia diag(J_yy, J_yy, 0) --, and a prismatic joint cannot feel the
-    link's inertia J: that part moves with the parent link, so it is carried into the
-    parent's frame and added to its parameters (Khalil & Dombre's base inertial
-    parameters). What reaches the fixed base is dropped. Kinetic and potential energy are
-    unchanged as functions of (q, q̇), hence τ, M, C and G are too; the links' own
-    parameters get zeros (m, MS_z, J_yy of every revolute link), which prune the recursion.
-    """
-    links = [list(link) for link in links]
-    out = [None] * len(links)
-    for k in range(len(links) - 1, -1, -1):
-        m, MS, J, T, revolute = links[k]
-        if revolute:
-            moved_m, moved_MS = m, sp.Matrix([0, 0, MS[2]])
-            moved_J = sp.diag(J[1, 1], J[1, 1], 0)
-            out[k] = (sp.S.Zero, sp.Matrix([MS[0], MS[1], 0]), J - moved_J)
-        else:
-            moved_m, moved_MS, moved_J = sp.S.Zero, sp.zeros(3, 1), J
-            out[k] = (m, MS, sp.zeros(3, 3))
-        if k == 0:
-            continue
-        # The moved part in the parent's frame: rotation R, origin shift p.
-        R, p = T[:3, :3], T[:3, 3]
-        s = R * moved_MS
-        J_parent = R * moved_J * R.T + 2 * (s.T * p)[0, 0] * sp.eye(3) - s * p.T - p * s.T \
-            + moved_m * ((p.T * p)[0, 0] * sp.eye(3) - p * p.T)
-        parent = links[k - 1]
-        parent[0] = parent[0] + moved_m
-        parent[1] = parent[1] + s + moved_m * p
-        parent[2] = (parent[2] + J_parent).applyfunc(sp.expand)
-    return out
 
 
 def _product(A: Matrix3, B: Matrix3) -> Matrix3:

@@ -25,9 +25,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from robodyn.solvers.robots.cse.program import Vec, cross, matvec
+from robodyn.solvers.robots.cse.program import Vec, cross, matTvec, matvec
 
-__all__ = ["shoulder_end", "projected_moment", "dot"]
+__all__ = ["shoulder_end", "projected_moment", "shoulder_levers", "dot"]
 
 
 def _is_rot_z(R) -> bool:
@@ -68,4 +68,19 @@ def projected_moment(name, body, wa: Vec, dw: Vec, dv: Vec, axis: Vec, rate: sp.
     moment = tuple(name(e) for e in cross(tuple(unit * e for e in body.MS), dv))
     along_z = name(Jdw[2] + moment[2] + first_rate * u)
     along_axis = name(dot(axis, Jdw) + dot(axis, moment) - rate * u)
+    return along_z, along_axis
+
+
+def shoulder_levers(p: Vec, R, f: Vec, axis: Vec, child_axis: Vec) -> tuple:
+    """(z · (p × R f), a · (p × R f)) for a rotation R about z, from f in the child's frame.
+
+    a · (p × R f) = (Rᵀ (a × p)) · f, and with b = z × a (Rᵀ b = b_child, Rᵀ z = z):
+    Rᵀ (a × p) = -p_z b_child + a_z e + (a × p)_z z, e = Rᵀ (z × p); z · (p × R f) = e · f.
+    So R f is not formed for the levers (the Puma's shoulder: no rotation at all).
+    """
+    e = matTvec(R, (-p[1], p[0], sp.S.Zero))
+    along_z = dot(e, f)
+    child_b = (-child_axis[1], child_axis[0], sp.S.Zero)
+    w_z = axis[0] * p[1] - axis[1] * p[0]
+    along_axis = -p[2] * dot(child_b, f) + axis[2] * along_z + w_z * f[2]
     return along_z, along_axis

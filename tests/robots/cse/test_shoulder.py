@@ -11,9 +11,9 @@ from robodyn.solvers.exercise.loader import load_exercise
 from robodyn.solvers.exercise.model import Link, Robot
 from robodyn.solvers.robots.cse.model import fast_tau
 from robodyn.solvers.robots.cse.program import Program, cross, matTvec, matvec
-from robodyn.solvers.robots.cse.recursion import Chain, RecursionLink, _gyroscopic, \
-    _shoulder_levers
-from robodyn.solvers.robots.cse.shoulder import dot, projected_moment, shoulder_end
+from robodyn.solvers.robots.cse.recursion import Chain, RecursionLink, _gyroscopic
+from robodyn.solvers.robots.cse.shoulder import dot, projected_moment, shoulder_end, \
+    shoulder_levers
 from robodyn.solvers.robots.symbols import substituted_robot
 
 EXERCISES = Path(__file__).resolve().parents[3] / "exercises"
@@ -88,7 +88,7 @@ def test_the_shoulder_levers_need_no_rotated_force():
     a = (sp.Rational(3, 5), sp.Rational(-4, 5), 0)
     child = matTvec(R, a)
     lever = cross(p, matvec(R, f))
-    along_z, along_a = _shoulder_levers(p, R, f, a, child)
+    along_z, along_a = shoulder_levers(p, R, f, a, child)
     assert sp.simplify(along_z - lever[2]) == 0
     assert sp.simplify(sp.expand_trig(along_a - dot(a, lever))) == 0
 
