@@ -255,10 +255,10 @@ def _share(program: _Straight) -> bool:
     for temp in program.order:
         for product in _products(program.expr[temp]):
             factors = {f for f in product.args if not f.is_Number}
-            for pair in combinations(sorted(factors, key=sp.default_sort_key), 2):
+            for pair in combinations(sorted(factors, key=str), 2):
                 where[pair].add(temp)
     changed = False
-    for pair, temps in sorted(where.items(), key=lambda kv: (-len(kv[1]), _key(kv[0]))):
+    for pair, temps in sorted(where.items(), key=lambda kv: (-len(kv[1]), str(kv[0]))):
         if len(temps) < 2:
             break
         temps = {t for t in temps if t in program.expr}
@@ -274,10 +274,6 @@ def _share(program: _Straight) -> bool:
                 program.set(t, e.xreplace({_HOLE: name}))
             changed = True
     return changed
-
-
-def _key(pair: tuple) -> tuple:
-    return tuple(sp.default_sort_key(f) for f in pair)
 
 
 def _drop_aliases(program: _Straight) -> None:
