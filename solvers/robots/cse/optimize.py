@@ -98,9 +98,6 @@ class _Straight:
                     self.readers[s].add(temp)
         self.prefix, self.fresh = prefix, 0
 
-    def total(self) -> int:
-        return sum(self.cost.values()) + sum(_cost(e) for e in self.outputs)
-
     def set(self, temp: sp.Symbol, expr: sp.Expr, cost: int | None = None) -> None:
         old = self.expr[temp]
         for s in old.free_symbols - expr.free_symbols:
