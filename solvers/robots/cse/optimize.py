@@ -252,10 +252,11 @@ def _share(program: _Straight) -> bool:
     for temp in program.order:
         for product in _products(program.expr[temp]):
             factors = {f for f in product.args if not f.is_Number}
-            for pair in combinations(sorted(factors, key=str), 2):
+            for pair in combinations(sorted(factors, key=_name), 2):
                 where[pair].add(temp)
     changed = False
-    for pair, temps in sorted(where.items(), key=lambda kv: (-len(kv[1]), str(kv[0]))):
+    # Most readers first; ties in the order the program meets them (a stable sort).
+    for pair, temps in sorted(where.items(), key=lambda kv: -len(kv[1])):
         if len(temps) < 2:
             break
         temps = {t for t in temps if t in program.expr}
@@ -271,6 +272,10 @@ def _share(program: _Straight) -> bool:
                 program.set(t, e.xreplace({_HOLE: name}))
             changed = True
     return changed
+
+
+def _name(factor: sp.Expr) -> str:
+    return factor.name if factor.is_Symbol else str(factor)
 
 
 def _drop_aliases(program: _Straight) -> None:
