@@ -98,9 +98,6 @@ class _Straight:
                     self.readers[s].add(temp)
         self.prefix, self.fresh = prefix, 0
 
-    def total(self) -> int:
-        return sum(self.cost.values()) + sum(_cost(e) for e in self.outputs)
-
     def set(self, temp: sp.Symbol, expr: sp.Expr, cost: int | None = None) -> None:
         old = self.expr[temp]
         for s in old.free_symbols - expr.free_symbols:
@@ -255,10 +252,11 @@ def _share(program: _Straight) -> bool:
     for temp in program.order:
         for product in _products(program.expr[temp]):
             factors = {f for f in product.args if not f.is_Number}
-            for pair in combinations(sorted(factors, key=sp.default_sort_key), 2):
+            for pair in combinations(sorted(factors, key=_name), 2):
                 where[pair].add(temp)
     changed = False
-    for pair, temps in sorted(where.items(), key=lambda kv: (-len(kv[1]), _key(kv[0]))):
+    # Most readers first; ties in the order the program meets them (a stable sort).
+    for pair, temps in sorted(where.items(), key=lambda kv: -len(kv[1])):
         if len(temps) < 2:
             break
         temps = {t for t in temps if t in program.expr}
@@ -276,8 +274,8 @@ def _share(program: _Straight) -> bool:
     return changed
 
 
-def _key(pair: tuple) -> tuple:
-    return tuple(sp.default_sort_key(f) for f in pair)
+def _name(factor: sp.Expr) -> str:
+    return factor.name if factor.is_Symbol else str(factor)
 
 
 def _drop_aliases(program: _Straight) -> None:
