@@ -27,7 +27,7 @@ from sympy.polys.domains import QQ
 from sympy.polys.orderings import lex
 from sympy.polys.rings import PolyRing
 
-__all__ = ["expand_polynomial"]
+__all__ = ["expand_polynomial", "expand_collected", "is_expanded"]
 
 
 def _generators(expr: sp.Expr) -> dict[sp.Expr, sp.Expr] | None:
@@ -83,11 +83,76 @@ def expand_polynomial(expr: sp.Expr) -> sp.Expr:
         expr = sp.S(expr) if isinstance(expr, int) else expr
     if expr.is_Atom or not isinstance(expr, sp.Expr):
         return sp.expand(expr)
-    if all(_is_expanded_term(term) for term in sp.Add.make_args(expr)):
+    if is_expanded(expr):
         return expr   # already one sum of products (the coefficients of readable())
+    read = _read(expr)
+    if read is None:
+        return sp.expand(expr)
+    poly, generators = read
+    items = _folded(poly, generators)
+    if items is None:
+        return poly.as_expr()
+    constant, terms = None, []
+    for factors, number in _products(items, generators):
+        if not factors:
+            constant = number
+            continue
+        factors.sort(key=_args_sortkey)
+        if number != 1:
+            factors.insert(0, number)
+        terms.append(factors[0] if len(factors) == 1 else sp.Mul._from_args(factors, True))
+    if constant is None and not terms:
+        return sp.S.Zero
+    terms.sort(key=_args_sortkey)
+    if constant is not None:
+        terms.insert(0, constant)
+    return terms[0] if len(terms) == 1 else sp.Add._from_args(terms, True)
+
+
+def expand_collected(expr: sp.Expr, by: frozenset) -> dict[sp.Expr, list[sp.Expr]] | None:
+    """The terms of ``expand_polynomial(expr)`` collected by their factors in ``by``
+    (generators, e.g. the joint rates): {product of those factors: [the terms' other
+    factors]}, each product as ``Mul`` would write it; None when ``expr`` is not read as a
+    polynomial (see :func:`expand_polynomial`). The same as splitting each term of the
+    expansion, without building and sorting the whole expanded sum first.
+
+    >>> x, y = sp.symbols('x y')
+    >>> expand_collected((x + 2*y) * (x - y), frozenset([x]))
+    {x**2: [1], x: [y], 1: [-2*y**2]}
+    """
+    if not isinstance(expr, sp.Expr) or expr.is_Atom:
+        return None
+    read = _read(expr)
+    if read is None:
+        return None
+    poly, generators = read
+    items = _folded(poly, generators)
+    if items is None:
+        return None
+    collected: dict[sp.Expr, list[sp.Expr]] = {}
+    inside = [g in by for g in generators]
+    for factors, number in _products(items, generators, inside):
+        chosen, others = factors
+        chosen.sort(key=_args_sortkey)
+        others.sort(key=_args_sortkey)
+        if number != 1 or not others:
+            others.insert(0, number)
+        collected.setdefault(_ordered_product(chosen), []).append(_ordered_product(others))
+    return collected
+
+
+def _ordered_product(factors: list[sp.Expr]) -> sp.Expr:
+    if not factors:
+        return sp.S.One
+    return factors[0] if len(factors) == 1 else sp.Mul._from_args(factors, True)
+
+
+def _read(expr: sp.Expr):
+    """(``expr`` as a sparse polynomial, its generators in order), or None when it is not
+    a polynomial with rational coefficients in symbols, function values and constants."""
     generators = _generators(expr)
     if not generators:
-        return sp.expand(expr)
+        return None
     ordered = sorted(set(generators.values()), key=sp.default_sort_key)
     ring = PolyRing(ordered, QQ, lex)
     position = {g: k for k, g in enumerate(ordered)}
@@ -115,24 +180,21 @@ def expand_polynomial(expr: sp.Expr) -> sp.Expr:
         memo[e] = value
         return value
 
-    return _as_expr(read(expr), ordered)
+    return read(expr), ordered
 
 
-def _as_expr(poly, generators: list[sp.Expr]) -> sp.Expr:
-    """The polynomial as sympy's canonical sum of products, built directly: each product's
-    factors in ``Mul``'s own order (coefficient first, then by ``_args_sortkey``), the sum's
-    terms in ``Add``'s (constant first). ``PolyElement.as_expr`` would flatten and sort
-    every product again. One square root of an integer among the generators (sqrt(3) of a
-    30° twist) is folded as sympy folds it, sqrt(3)² = 3; other constants go to sympy."""
+def _folded(poly, generators: list[sp.Expr]) -> dict[tuple, sp.Expr] | None:
+    """{exponents: rational number} of ``poly``, zero terms dropped. One square root of an
+    integer among the generators (sqrt(3) of a 30° twist) is folded as sympy folds it,
+    sqrt(3)² = 3; None for other constants (then sympy builds the expression)."""
     constants = [k for k, g in enumerate(generators) if g.is_number]
     root = None
     if constants:
         g = generators[constants[0]]
         if len(constants) > 1 or not (g.is_Pow and g.base.is_Integer and g.base > 0
                                       and g.exp == sp.S.Half):
-            return poly.as_expr()
+            return None
         root = constants[0]
-    powers: dict[tuple[int, int], sp.Expr] = {}
     collected: dict[tuple, sp.Expr] = {}   # the factors' exponents -> rational coefficient
     for monomial, coefficient in poly.items():
         number = sp.Rational(int(coefficient.numerator), int(coefficient.denominator))
@@ -141,30 +203,30 @@ def _as_expr(poly, generators: list[sp.Expr]) -> sp.Expr:
             number *= generators[root].base ** (exponent // 2)
             monomial = monomial[:root] + (exponent % 2,) + monomial[root + 1:]
         collected[monomial] = collected.get(monomial, 0) + number
-    constant, terms = None, []
-    for monomial, number in collected.items():
-        if number == 0:
-            continue
-        factors = []
+    return {m: number for m, number in collected.items() if number != 0}
+
+
+def _products(items: dict, generators: list[sp.Expr], inside: list[bool] | None = None):
+    """(factors, number) of each term: its generators' powers as a list, or, with
+    ``inside``, as two lists (those marked inside, the others). Powers are built once."""
+    powers: dict[tuple[int, int], sp.Expr] = {}
+    for monomial, number in items.items():
+        if inside is None:
+            factors = []
+        else:
+            factors = ([], [])
         for k, exponent in enumerate(monomial):
             if exponent:
                 factor = powers.get((k, exponent))
                 if factor is None:
                     factor = powers[(k, exponent)] = generators[k] ** exponent
-                factors.append(factor)
-        if not factors:
-            constant = number
-            continue
-        factors.sort(key=_args_sortkey)
-        if number != 1:
-            factors.insert(0, number)
-        terms.append(factors[0] if len(factors) == 1 else sp.Mul._from_args(factors, True))
-    if constant is None and not terms:
-        return sp.S.Zero
-    terms.sort(key=_args_sortkey)
-    if constant is not None:
-        terms.insert(0, constant)
-    return terms[0] if len(terms) == 1 else sp.Add._from_args(terms, True)
+                (factors if inside is None else factors[0 if inside[k] else 1]).append(factor)
+        yield factors, number
+
+
+def is_expanded(expr: sp.Expr) -> bool:
+    """Whether ``expr`` is already one sum of products as ``expand`` writes them."""
+    return all(_is_expanded_term(term) for term in sp.Add.make_args(expr))
 
 
 def _is_expanded_term(term: sp.Expr) -> bool:

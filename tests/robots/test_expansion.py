@@ -10,7 +10,7 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
-from robodyn.solvers.robots.expansion import expand_polynomial
+from robodyn.solvers.robots.expansion import expand_collected, expand_polynomial
 from robodyn.solvers.robots.simplify import _factor_terms
 
 a, b, x, y = sp.symbols("a b x y", positive=True)
@@ -37,6 +37,23 @@ EXPRESSIONS = [
 @pytest.mark.parametrize("expr", EXPRESSIONS, ids=range(len(EXPRESSIONS)))
 def test_expand_polynomial_is_sympy_expand_structurally(expr):
     assert sp.srepr(expand_polynomial(expr)) == sp.srepr(sp.expand(expr))
+
+
+@pytest.mark.parametrize("expr", EXPRESSIONS, ids=range(len(EXPRESSIONS)))
+def test_expand_collected_is_the_expansion_split_by_the_chosen_factors(expr):
+    # Collected by x and y (as readable() collects by joint rates): the same products as
+    # splitting each term of sympy's expansion, term by term.
+    by = frozenset([x, y])
+    expected: dict = {}
+    for term in sp.Add.make_args(sp.expand(expr)):
+        chosen = [f for f in sp.Mul.make_args(term) if f.as_base_exp()[0] in by]
+        others = [f for f in sp.Mul.make_args(term) if f.as_base_exp()[0] not in by]
+        expected.setdefault(sp.Mul(*chosen), []).append(sp.Mul(*others))
+    found = expand_collected(expr, by)
+    if found is None:   # not read by the ring (two roots, a float, ...): readable() splits
+        return          # sympy's expansion instead
+    assert {sp.srepr(k): sorted(map(sp.srepr, v)) for k, v in found.items()} \
+        == {sp.srepr(k): sorted(map(sp.srepr, v)) for k, v in expected.items()}
 
 
 FACTORED = [
