@@ -20,6 +20,7 @@ import sympy as sp
 
 from robodyn.solvers.exercise.model import Robot
 from robodyn.solvers.robots.drive import model_key
+from robodyn.solvers.robots.expansion import expand_collected
 from robodyn.solvers.robots.simplify import readable_matrix
 from robodyn.solvers.robots.trig_zero import identically_zero
 from robodyn.solvers.steps import Step, section
@@ -41,8 +42,16 @@ class Factorization:
 
 
 def mass_matrix_from_tau(tau: sp.MatrixBase, qdd) -> sp.ImmutableMatrix:
-    """M_ij = ∂τ_i/∂q̈_j (τ is linear in q̈)."""
-    return sp.ImmutableMatrix(len(tau), len(qdd), lambda i, j: sp.diff(tau[i], qdd[j]))
+    """M_ij = ∂τ_i/∂q̈_j (τ is linear in q̈): the terms of q̈_j in τ_i's expansion, read off
+    in sparse polynomial arithmetic (sympy's ``diff`` walks every factored coefficient)."""
+    rows = []
+    for t in tau:
+        collected = expand_collected(t, frozenset(qdd))
+        if collected is None or not set(collected) <= {sp.S.One, *qdd}:
+            rows.append([sp.diff(t, a) for a in qdd])
+        else:
+            rows.append([sp.Add(*collected.get(a, ())) for a in qdd])
+    return sp.ImmutableMatrix(rows)
 
 
 def mass_matrix_rate(M: sp.MatrixBase, q, qd) -> sp.ImmutableMatrix:

@@ -30,7 +30,7 @@ from sympy.core.mul import _keep_coeff
 
 from robodyn.solvers.expressions.numbers import as_sympy
 from robodyn.solvers.expressions.trig import vanishes  # the one exact zero test, re-exported
-from robodyn.solvers.robots.expansion import expand_polynomial
+from robodyn.solvers.robots.expansion import expand_collected, expand_polynomial, is_expanded
 from robodyn.solvers.robots.factoring import common_terms, factorization
 
 __all__ = ["readable", "readable_matrix", "simplify_trig", "combine_trig", "vanishes",
@@ -39,6 +39,33 @@ __all__ = ["readable", "readable_matrix", "simplify_trig", "combine_trig", "vani
 
 def _trig_atoms(expr: sp.Expr) -> set[sp.Basic]:
     return {a for a in expr.atoms(sp.sin, sp.cos)}
+
+
+def _product(factors: list[sp.Expr]) -> sp.Expr:
+    """``sympy.Mul(*factors)`` for factors taken in order from one expanded product (no
+    sums among them): they are already in ``Mul``'s canonical order and combined, so the
+    product is built without flattening and sorting it again."""
+    if not factors:
+        return sp.S.One
+    if len(factors) == 1:
+        return factors[0]
+    if any(f.is_Add for f in factors):
+        return sp.Mul(*factors)
+    return sp.Mul._from_args(factors, True)
+
+
+@lru_cache(maxsize=16384)
+def _has_trig(factor: sp.Expr) -> bool:
+    return factor.has(sp.sin, sp.cos)
+
+
+@lru_cache(maxsize=16384)
+def _role(factor: sp.Expr, grouping: frozenset) -> int:
+    """0 for a mass-like factor (its symbols all in ``grouping``), 1 for a trig one, 2 else."""
+    symbols = factor.free_symbols
+    if symbols and symbols <= grouping:
+        return 0
+    return 1 if _has_trig(factor) else 2
 
 
 class _TrigSum:
@@ -55,8 +82,8 @@ class _TrigSum:
             number, rest = term.as_coeff_Mul()
             trig, symbolic = [], []
             for factor in sp.Mul.make_args(rest):
-                (trig if factor.has(sp.sin, sp.cos) else symbolic).append(factor)
-            self._add((sp.Mul(*symbolic), sp.Mul(*trig)), number)
+                (trig if _has_trig(factor) else symbolic).append(factor)
+            self._add((_product(symbolic), _product(trig)), number)
 
     def _add(self, key, number) -> None:
         total = self.terms.get(key, 0) + number
@@ -174,6 +201,35 @@ def _factor_inner(poly: sp.Expr) -> sp.Expr:
 
 
 @lru_cache(maxsize=32768)
+def _content_primitive(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """``expr.as_content_primitive(radical=False, clear=False)``, each sub-result cached.
+
+    sympy's ``Add`` and ``Mul`` versions rebuild the whole tree below them on every call,
+    and ``_factor_terms`` asks again at every level; these two follow them step by step
+    (other nodes are sympy's own)."""
+    if expr.is_Add:
+        content, primitive = sp.Add(*[_keep_coeff(*_content_primitive(a))
+                                      for a in expr.args]).primitive()
+        if not content.is_Integer and primitive.is_Add:
+            content, d = content.as_numer_denom()
+            divided = primitive / d
+            if any(a.as_coeff_Mul()[0].is_Integer for a in divided.args):
+                primitive = divided
+            else:
+                content /= d
+        return content, primitive
+    if expr.is_Mul:
+        content, args = sp.S.One, []
+        for a in expr.args:
+            c, p = _content_primitive(a)
+            content *= c
+            if p is not sp.S.One:
+                args.append(p)
+        return content, sp.Mul(*args)
+    return expr.as_content_primitive(radical=False, clear=False)
+
+
+@lru_cache(maxsize=32768)
 def _factor_terms(expr: sp.Expr) -> sp.Expr:
     """``sympy.factor_terms(expr)`` (its default flags), with every sub-result cached.
 
@@ -187,7 +243,7 @@ def _factor_terms(expr: sp.Expr) -> sp.Expr:
     if expr.is_Pow or expr.is_Function:
         args = tuple(_factor_terms(a) for a in expr.args)
         return expr if args == expr.args else expr.func(*args)
-    content, primitive = expr.as_content_primitive(radical=False, clear=False)
+    content, primitive = _content_primitive(expr)
     if primitive.is_Add:
         terms = [_factor_terms(a) for a in primitive.args]
         if not any(a.as_coeff_Mul()[0].extract_multiplicatively(-1) is None for a in terms):
@@ -221,11 +277,10 @@ def _simplify_cached(expr: sp.Expr, grouping: frozenset) -> sp.Expr:
     # by trig monomial; factor each inner coefficient (m3 (L3 + l3)², -(L3 + l3) s2).
     groups: dict[sp.Expr, dict[sp.Expr, list[sp.Expr]]] = {}
     for term in expr.args:
-        factors = sp.Mul.make_args(term)
-        mass = sp.Mul(*[f for f in factors if f.free_symbols and f.free_symbols <= grouping])
-        trig = sp.Mul(*[f for f in factors if f.has(sp.sin, sp.cos)])
-        rest = sp.Mul(*[f for f in factors
-                        if not (f.free_symbols and f.free_symbols <= grouping) and not f.has(sp.sin, sp.cos)])
+        parts: tuple[list, list, list] = ([], [], [])   # mass-like, trig, rest
+        for f in sp.Mul.make_args(term):
+            parts[_role(f, grouping)].append(f)
+        mass, trig, rest = (_product(part) for part in parts)
         groups.setdefault(mass, {}).setdefault(trig, []).append(rest)
     pieces = []
     for mass, by_trig in groups.items():
@@ -258,7 +313,7 @@ def _split(term: sp.Expr, motion: frozenset) -> tuple[sp.Expr, sp.Expr]:
     for factor in sp.Mul.make_args(term):
         base = factor.base if isinstance(factor, sp.Pow) else factor
         (monomial if base in motion else coefficient).append(factor)
-    return sp.Mul(*monomial), sp.Mul(*coefficient)
+    return _product(monomial), _product(coefficient)
 
 
 def readable(expr: sp.Expr, qd: Sequence[sp.Symbol] = (), qdd: Sequence[sp.Symbol] = (),
@@ -269,11 +324,13 @@ def readable(expr: sp.Expr, qd: Sequence[sp.Symbol] = (), qdd: Sequence[sp.Symbo
     returned as one ``Add``; the printer orders them.
     """
     motion = frozenset(qd) | frozenset(qdd)
-    expr = expand_polynomial(as_sympy(expr))
-    collected: dict[sp.Expr, list[sp.Expr]] = {}
-    for term in sp.Add.make_args(expr):
-        monomial, coefficient = _split(term, motion)
-        collected.setdefault(monomial, []).append(coefficient)
+    expr = as_sympy(expr)
+    collected = None if is_expanded(expr) else expand_collected(expr, motion)
+    if collected is None:   # already expanded, or not a polynomial that the ring reads
+        collected = {}
+        for term in sp.Add.make_args(expand_polynomial(expr)):
+            monomial, coefficient = _split(term, motion)
+            collected.setdefault(monomial, []).append(coefficient)
     grouping = frozenset(grouping)
     return sp.Add(*[simplify_trig(sp.Add(*coefficients), grouping) * monomial
                     for monomial, coefficients in collected.items()])
