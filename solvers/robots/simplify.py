@@ -77,13 +77,18 @@ class _TrigSum:
     """
 
     def __init__(self, expr: sp.Expr):
+        self.expr = expr
         self.terms: dict[tuple[sp.Expr, sp.Expr], sp.Expr] = {}
+        self.written: dict[tuple[sp.Expr, sp.Expr], sp.Expr] = {}   # key -> the term as given
         for term in sp.Add.make_args(expr):
             number, rest = term.as_coeff_Mul()
             trig, symbolic = [], []
             for factor in sp.Mul.make_args(rest):
                 (trig if _has_trig(factor) else symbolic).append(factor)
-            self._add((_product(symbolic), _product(trig)), number)
+            key = (_product(symbolic), _product(trig))
+            self.written[key] = None if key in self.terms else term
+            self._add(key, number)
+        self.merged = False
 
     def _add(self, key, number) -> None:
         total = self.terms.get(key, 0) + number
@@ -97,55 +102,16 @@ class _TrigSum:
         del self.terms[partner]
         self._add(new_key, number)
         self.queue.append(new_key)
+        self.merged = True
 
     def _try(self, key) -> bool:
         number = self.terms.get(key)
         if number is None:
             return False
         symbolic, trig = key
-        powers = trig.as_powers_dict()
-        factors = [f for f in powers if isinstance(f, (sp.sin, sp.cos))]
-        # Angle sums: cos a cos b -+ sin a sin b, sin a cos b +- cos a sin b.
-        for f in factors:
-            for g in factors:
-                if f is g or f.args[0] == g.args[0]:
-                    continue
-                a, b = f.args[0], g.args[0]
-                base = trig / (f * g)
-                if isinstance(f, sp.cos) and isinstance(g, sp.cos):
-                    if sp.default_sort_key(f) > sp.default_sort_key(g):
-                        continue
-                    partner = (symbolic, base * sp.sin(a) * sp.sin(b))
-                    other = self.terms.get(partner)
-                    if other == -number:
-                        self._merge(key, partner, (symbolic, base * sp.cos(a + b)), number)
-                        return True
-                    if other == number:
-                        self._merge(key, partner, (symbolic, base * sp.cos(a - b)), number)
-                        return True
-                elif isinstance(f, sp.sin) and isinstance(g, sp.cos):
-                    partner = (symbolic, base * sp.cos(a) * sp.sin(b))
-                    other = self.terms.get(partner)
-                    if other == number:
-                        self._merge(key, partner, (symbolic, base * sp.sin(a + b)), number)
-                        return True
-                    if other == -number:
-                        self._merge(key, partner, (symbolic, base * sp.sin(a - b)), number)
-                        return True
-        # Pythagoras: k s² R + k c² R = k R and k s² R - k R = -k c² R (and with s, c swapped).
-        for f in factors:
-            if powers[f] < 2:
-                continue
-            x = f.args[0]
-            g = sp.cos(x) if isinstance(f, sp.sin) else sp.sin(x)
-            base = trig / f ** 2
-            partner = (symbolic, base * g ** 2)
-            if self.terms.get(partner) == number:
-                self._merge(key, partner, (symbolic, base), number)
-                return True
-            partner = (symbolic, base)
-            if self.terms.get(partner) == -number:
-                self._merge(key, partner, (symbolic, base * g ** 2), -number)
+        for partner, ratio, merged, sign in _merges(trig):
+            if self.terms.get((symbolic, partner)) == ratio * number:
+                self._merge(key, (symbolic, partner), (symbolic, merged), sign * number)
                 return True
         return False
 
@@ -153,8 +119,51 @@ class _TrigSum:
         self.queue = list(self.terms)
         while self.queue:
             self._try(self.queue.pop())
-        return sp.Add(*[number * symbolic * trig
-                        for (symbolic, trig), number in self.terms.items()])
+        if not self.merged:
+            return self.expr   # the same terms: the same sum
+        return sp.Add(*[self._term(key, number) for key, number in self.terms.items()])
+
+    def _term(self, key, number) -> sp.Expr:
+        written = self.written.get(key)
+        if written is not None and written.as_coeff_Mul()[0] == number:
+            return written   # untouched by the merges: no need to multiply it out again
+        symbolic, trig = key
+        return number * symbolic * trig
+
+
+@lru_cache(maxsize=16384)
+def _merges(trig: sp.Expr) -> tuple:
+    """The pair merges a term with trig monomial ``trig`` may take part in, in the order
+    they are tried: (partner's trig monomial, partner's number / this number, the merged
+    term's trig monomial, its number / this number). A pure function of ``trig``, so it is
+    worked out once per monomial, not once per term and pass."""
+    powers = trig.as_powers_dict()
+    factors = [f for f in powers if isinstance(f, (sp.sin, sp.cos))]
+    found = []
+    # Angle sums: cos a cos b -+ sin a sin b, sin a cos b +- cos a sin b.
+    for f in factors:
+        for g in factors:
+            if f is g or f.args[0] == g.args[0]:
+                continue
+            a, b = f.args[0], g.args[0]
+            base = trig / (f * g)
+            if isinstance(f, sp.cos) and isinstance(g, sp.cos):
+                if sp.default_sort_key(f) > sp.default_sort_key(g):
+                    continue
+                partner = base * sp.sin(a) * sp.sin(b)
+                found += [(partner, -1, base * sp.cos(a + b), 1), (partner, 1, base * sp.cos(a - b), 1)]
+            elif isinstance(f, sp.sin) and isinstance(g, sp.cos):
+                partner = base * sp.cos(a) * sp.sin(b)
+                found += [(partner, 1, base * sp.sin(a + b), 1), (partner, -1, base * sp.sin(a - b), 1)]
+    # Pythagoras: k s² R + k c² R = k R and k s² R - k R = -k c² R (and with s, c swapped).
+    for f in factors:
+        if powers[f] < 2:
+            continue
+        x = f.args[0]
+        g = sp.cos(x) if isinstance(f, sp.sin) else sp.sin(x)
+        base = trig / f ** 2
+        found += [(base * g ** 2, 1, base, 1), (base, -1, base * g ** 2, -1)]
+    return tuple(found)
 
 
 def combine_trig(expr: sp.Expr) -> sp.Expr:

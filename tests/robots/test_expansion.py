@@ -11,7 +11,7 @@ import pytest
 import sympy as sp
 
 from robodyn.solvers.robots.expansion import expand_collected, expand_polynomial
-from robodyn.solvers.robots.simplify import _factor_terms
+from robodyn.solvers.robots.simplify import _content_primitive, _factor_terms
 
 a, b, x, y = sp.symbols("a b x y", positive=True)
 t1, t2, t3 = sp.symbols("theta1 theta2 theta3", real=True)
@@ -67,3 +67,9 @@ FACTORED = [
 @pytest.mark.parametrize("expr", FACTORED, ids=range(len(FACTORED)))
 def test_cached_factor_terms_is_sympy_factor_terms_structurally(expr):
     assert sp.srepr(_factor_terms(expr)) == sp.srepr(sp.factor_terms(expr))
+
+
+@pytest.mark.parametrize("expr", FACTORED + EXPRESSIONS[:8], ids=range(len(FACTORED) + 8))
+def test_cached_content_primitive_is_sympys_structurally(expr):
+    expected = expr.as_content_primitive(radical=False, clear=False)
+    assert sp.srepr(_content_primitive(expr)) == sp.srepr(expected)
