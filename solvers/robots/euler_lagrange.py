@@ -17,6 +17,7 @@ import sympy as sp
 
 from robodyn.solvers.unevaluated import plus, times
 from robodyn.solvers.robots.drive import tool_wrench_torque
+from robodyn.solvers.robots.expansion import expanded_derivative as derivative
 from robodyn.solvers.robots.kinematics import Kinematics
 from robodyn.solvers.robots.symbols import grouping_symbols
 from robodyn.solvers.exercise.model import Robot
@@ -128,8 +129,9 @@ def lagrange_equations(robot: Robot, kin: Kinematics, found: Energies,
     for i in range(n):
         labels = {"i": str(i + 1), "e": tool}
         dL_dqd = tidy(Mqd[i])
-        ddt = tidy(sum((sp.diff(Mqd[i], q[j]) * qd[j] + M[i, j] * qdd[j] for j in range(n)), sp.S.Zero))
-        dL_dq = tidy((qd_vec.T * sp.diff(M, q[i]) * qd_vec)[0] / 2 - sp.diff(U, q[i]))
+        ddt = tidy(sp.Add(*(derivative(Mqd[i], q[j]) * qd[j] + M[i, j] * qdd[j] for j in range(n))))
+        dM = M.applyfunc(lambda e: derivative(e, q[i]))
+        dL_dq = tidy((qd_vec.T * dM * qd_vec)[0] / 2 - derivative(U, q[i]))
         parts = (ddt, -dL_dq) + ((wrench[i],) if wrench is not None else ())
         tau_i = tidy(sum(parts, sp.S.Zero))
         steps.append(Step("el.dL_dqd", labels, (dL_dqd,)))

@@ -27,7 +27,7 @@ from sympy.polys.domains import QQ
 from sympy.polys.orderings import lex
 from sympy.polys.rings import PolyRing
 
-__all__ = ["expand_polynomial", "expand_collected", "is_expanded"]
+__all__ = ["expand_polynomial", "expand_collected", "expanded_derivative", "is_expanded"]
 
 
 def _generators(expr: sp.Expr) -> dict[sp.Expr, sp.Expr] | None:
@@ -88,7 +88,67 @@ def expand_polynomial(expr: sp.Expr) -> sp.Expr:
     read = _read(expr)
     if read is None:
         return sp.expand(expr)
-    poly, generators = read
+    return _as_sum(*read)
+
+
+def expanded_derivative(expr: sp.Expr, variable: sp.Symbol) -> sp.Expr:
+    """``sympy.expand(sympy.diff(expr, variable))``, differentiated in the sparse polynomial
+    ring: ∂/∂g of each generator times dg/d(variable), where sin(u)' = cos(u) u' and
+    cos(u)' = -sin(u) u' for an argument u linear in ``variable`` (the partner sine or
+    cosine joins the generators). Anything else is left to sympy.
+
+    >>> t, m = sp.symbols('t m')
+    >>> expanded_derivative(m*sp.sin(2*t)*(sp.cos(t) + 1), t)
+    -m*sin(t)*sin(2*t) + 2*m*cos(t)*cos(2*t) + 2*m*cos(2*t)
+    """
+    if not isinstance(expr, sp.Expr) or expr.is_Atom:
+        return sp.diff(expr, variable)
+    generators = _generators(expr)
+    rates = _generator_rates(generators, variable) if generators else None
+    if rates is None:
+        return sp.expand(sp.diff(expr, variable))
+    partners = {partner for _, partner in rates.values() if partner is not None}
+    poly, ordered = _read(expr, generators, partners)
+    position = {g: k for k, g in enumerate(ordered)}
+    ring = poly.ring
+    result = ring.zero
+    for generator, (rate, partner) in rates.items():
+        if rate == 0:
+            continue
+        factor = ring(QQ(int(rate.p), int(rate.q)))
+        if partner is not None:
+            factor = factor * ring.gens[position[partner]]
+        result = result + poly.diff(ring.gens[position[generator]]) * factor
+    return _as_sum(result, ordered)
+
+
+def _generator_rates(generators: dict, variable: sp.Symbol) -> dict | None:
+    """{generator: (rational rate, partner or None)}: d generator/d variable = rate ×
+    partner (× 1 without one); None when a generator's derivative is not of that form."""
+    rates = {}
+    for generator in set(generators.values()):
+        if generator == variable:
+            rates[generator] = (sp.S.One, None)
+        elif variable not in generator.free_symbols:
+            rates[generator] = (sp.S.Zero, None)
+        elif isinstance(generator, (sp.sin, sp.cos)):
+            rate = sp.diff(generator.args[0], variable)
+            if not rate.is_Rational:
+                return None
+            if isinstance(generator, sp.sin):
+                rates[generator] = (rate, sp.cos(generator.args[0]))
+            else:
+                rates[generator] = (-rate, sp.sin(generator.args[0]))
+            if not isinstance(rates[generator][1], (sp.sin, sp.cos)):
+                return None
+        else:
+            return None
+    return rates
+
+
+def _as_sum(poly, generators: list[sp.Expr]) -> sp.Expr:
+    """The polynomial as sympy's canonical sum of products, built directly (see
+    :func:`_folded` and :func:`_products`)."""
     items = _folded(poly, generators)
     if items is None:
         return poly.as_expr()
@@ -147,13 +207,14 @@ def _ordered_product(factors: list[sp.Expr]) -> sp.Expr:
     return factors[0] if len(factors) == 1 else sp.Mul._from_args(factors, True)
 
 
-def _read(expr: sp.Expr):
-    """(``expr`` as a sparse polynomial, its generators in order), or None when it is not
-    a polynomial with rational coefficients in symbols, function values and constants."""
-    generators = _generators(expr)
+def _read(expr: sp.Expr, generators: dict | None = None, extra=()):
+    """(``expr`` as a sparse polynomial, its generators in order, with ``extra`` ones), or
+    None when it is not a polynomial with rational coefficients in symbols, function
+    values and constants."""
+    generators = generators or _generators(expr)
     if not generators:
         return None
-    ordered = sorted(set(generators.values()), key=sp.default_sort_key)
+    ordered = sorted(set(generators.values()) | set(extra), key=sp.default_sort_key)
     ring = PolyRing(ordered, QQ, lex)
     position = {g: k for k, g in enumerate(ordered)}
     index = {node: position[generator] for node, generator in generators.items()}

@@ -20,7 +20,7 @@ import sympy as sp
 
 from robodyn.solvers.exercise.model import Robot
 from robodyn.solvers.robots.drive import model_key
-from robodyn.solvers.robots.expansion import expand_collected
+from robodyn.solvers.robots.expansion import expand_collected, expanded_derivative
 from robodyn.solvers.robots.simplify import readable_matrix
 from robodyn.solvers.robots.trig_zero import identically_zero
 from robodyn.solvers.steps import Step, section
@@ -54,15 +54,22 @@ def mass_matrix_from_tau(tau: sp.MatrixBase, qdd) -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix(rows)
 
 
-def mass_matrix_rate(M: sp.MatrixBase, q, qd) -> sp.ImmutableMatrix:
-    """Ṁ = Σ_i ∂M/∂q_i q̇_i."""
-    return sp.ImmutableMatrix(sum((sp.diff(M, qi) * vi for qi, vi in zip(q, qd)), sp.zeros(*M.shape)))
+def _derivatives(M: sp.MatrixBase, variable, derivative) -> sp.MatrixBase:
+    if derivative is sp.diff:
+        return sp.diff(M, variable)
+    return M.applyfunc(lambda e: derivative(e, variable))
 
 
-def christoffel_C(M: sp.MatrixBase, q, qd) -> sp.ImmutableMatrix:
+def mass_matrix_rate(M: sp.MatrixBase, q, qd, derivative=sp.diff) -> sp.ImmutableMatrix:
+    """Ṁ = Σ_i ∂M/∂q_i q̇_i (``derivative(expr, q_i)``: sympy's ``diff`` or an equal one)."""
+    return sp.ImmutableMatrix(sum((_derivatives(M, qi, derivative) * vi for qi, vi in zip(q, qd)),
+                                  sp.zeros(*M.shape)))
+
+
+def christoffel_C(M: sp.MatrixBase, q, qd, derivative=sp.diff) -> sp.ImmutableMatrix:
     """The Christoffel C(q, q̇): C_kj = Σ_i c_ijk q̇_i, c_ijk = ½(∂_i M_kj + ∂_j M_ki - ∂_k M_ij)."""
     n = len(q)
-    dM = [sp.diff(M, qi) for qi in q]   # dM[i][k, j] = ∂M_kj/∂q_i
+    dM = [_derivatives(M, qi, derivative) for qi in q]   # dM[i][k, j] = ∂M_kj/∂q_i
 
     def entry(k, j):
         return sum(((dM[i][k, j] + dM[j][k, i] - dM[k][i, j]) * qd[i] for i in range(n)),
@@ -89,7 +96,9 @@ def factorize(robot: Robot, tau: sp.MatrixBase, M: sp.MatrixBase | None = None,
     at_rest = {s: 0 for s in (*qd, *qdd)}
     rest = sp.ImmutableMatrix(tau).xreplace(at_rest)
     G = tidy(rest - wrench if wrench is not None else rest)
-    C = tidy(christoffel_C(M, q, qd))
+    # derivatives of the readable M in sparse polynomial arithmetic: equal to sympy's, and
+    # tidy() brings any equal expression to the same readable form
+    C = tidy(christoffel_C(M, q, qd, expanded_derivative))
     steps = [section("fact")]
     if matrices:
         steps += [Step(model_key(robot, "fact.model"), {}, ()), Step("fact.M.links" if robot.has_motor else "fact.M", {}, (M,)),
@@ -98,7 +107,7 @@ def factorize(robot: Robot, tau: sp.MatrixBase, M: sp.MatrixBase | None = None,
     Mdot = S = skew = None
     if skew_symmetry:
         n = len(q)
-        Mdot = tidy(mass_matrix_rate(M, q, qd))
+        Mdot = tidy(mass_matrix_rate(M, q, qd, expanded_derivative))
         S = tidy(Mdot - 2 * C)
         skew = all(identically_zero(S[i, j] + S[j, i]) for i in range(n) for j in range(i, n))
         steps += [Step("fact.Mdot", {}, (Mdot,)), Step("fact.Mdot_minus_2C", {}, (S,)),

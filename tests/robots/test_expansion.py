@@ -10,7 +10,7 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
-from robodyn.solvers.robots.expansion import expand_collected, expand_polynomial
+from robodyn.solvers.robots.expansion import expand_collected, expand_polynomial, expanded_derivative
 from robodyn.solvers.robots.simplify import _content_primitive, _factor_terms
 
 a, b, x, y = sp.symbols("a b x y", positive=True)
@@ -37,6 +37,13 @@ EXPRESSIONS = [
 @pytest.mark.parametrize("expr", EXPRESSIONS, ids=range(len(EXPRESSIONS)))
 def test_expand_polynomial_is_sympy_expand_structurally(expr):
     assert sp.srepr(expand_polynomial(expr)) == sp.srepr(sp.expand(expr))
+
+
+@pytest.mark.parametrize("expr", EXPRESSIONS, ids=range(len(EXPRESSIONS)))
+@pytest.mark.parametrize("variable", [t2, t1, a], ids=["theta2", "theta1", "a"])
+def test_expanded_derivative_is_sympy_expand_of_diff_structurally(expr, variable):
+    expected = sp.expand(sp.diff(expr, variable))
+    assert sp.srepr(expanded_derivative(expr, variable)) == sp.srepr(expected)
 
 
 @pytest.mark.parametrize("expr", EXPRESSIONS, ids=range(len(EXPRESSIONS)))
