@@ -180,8 +180,8 @@ def _inward_standard(ring, robot, frames, forces, moments, z) -> list:
 def euler_lagrange_tau(ring: TrigPolynomials, robot: Robot, kin: Kinematics,
                        wrench: sp.MatrixBase | None) -> list:
     """τ (ring elements) by :func:`~robodyn.solvers.robots.euler_lagrange.lagrange_equations`:
-    M = Σ m Jvᵀ Jv + Jωᵀ I Jω, τ_i = Σ_j M_ij q̈_j + Σ_jk (∂_k M_ij - ½ ∂_i M_jk) q̇_j q̇_k
-    + ∂U/∂q_i (U = -Σ m p_Cᵀ g) + (J_eᵀ w)_i."""
+    M = Σ m Jvᵀ Jv + Jωᵀ I Jω, τ_i = d/dt ∂L/∂q̇_i - ∂L/∂q_i + (J_eᵀ w)_i with
+    L = ½ q̇ᵀ M q̇ - U, U = -Σ m p_Cᵀ g."""
     r = ring.ring
     n = len(robot.links)
     M = [[r.zero] * n for _ in range(n)]
@@ -203,14 +203,16 @@ def euler_lagrange_tau(ring: TrigPolynomials, robot: Robot, kin: Kinematics,
     q = robot.q
     qd = [ring.read(v) for v in robot.qd]
     qdd = [ring.read(v) for v in robot.qdd]
-    dM = [[[ring.derivative(M[i][j], q[k]) for k in range(n)] for j in range(n)] for i in range(n)]
+    # L = ½ q̇ᵀ M q̇ - U: with p_i = ∂L/∂q̇_i = Σ_j M_ij q̇_j, d/dt p_i = Σ_j M_ij q̈_j +
+    # Σ_k ∂_k p_i q̇_k and ∂L/∂q_i = ½ ∂_i (q̇ᵀ p) - ∂_i U: the Christoffel sum, written with
+    # n² + n derivatives instead of n³.
+    momenta = [sum((M[i][j] * qd[j] for j in range(1, n)), M[i][0] * qd[0]) for i in range(n)]
+    twice_kinetic = sum((qd[i] * momenta[i] for i in range(1, n)), qd[0] * momenta[0])
     tau = []
     for i in range(n):
-        t = ring.derivative(U, q[i])
+        t = ring.derivative(U, q[i]) - ring.derivative(twice_kinetic, q[i]) / 2
         for j in range(n):
-            t = t + M[i][j] * qdd[j]
-            for k in range(n):
-                t = t + (dM[i][j][k] - dM[j][k][i] / 2) * qd[j] * qd[k]
+            t = t + M[i][j] * qdd[j] + ring.derivative(momenta[i], q[j]) * qd[j]
         if wrench is not None:
             t = t + ring.read(wrench[i])
         tau.append(t)

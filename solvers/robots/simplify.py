@@ -199,6 +199,8 @@ def _factor_inner(poly: sp.Expr) -> sp.Expr:
     factored = factorization(poly)
     if factored is None:
         factored = sp.factor(poly)
+    if factored == poly:   # irreducible: nothing to compare
+        return poly
     for factor in sp.Mul.make_args(factored):
         base = factor.base if isinstance(factor, sp.Pow) else factor
         if isinstance(base, sp.Add) and all(t.as_independent(sp.sin, sp.cos)[0].is_number
