@@ -99,14 +99,19 @@ def _sympy_simplification():
     factor_terms (caches cleared), and the quiet cross-check by the other method in sympy,
     compared with sympy's expand_trig (instead of the exact ring derivation)."""
     from robodyn.solvers.expressions.trig import vanishes
-    from robodyn.solvers.robots import matrix_form, simplify, solver
+    from robodyn.solvers.robots import euler_lagrange, matrix_form, simplify, solver
     from robodyn.solvers.robots.cross_check import Unreadable
 
     def through_sympy(*args):
         raise Unreadable
 
-    patches = [(simplify, "expand_polynomial", sp.expand), (simplify, "_factor_terms", sp.factor_terms),
-               (simplify, "factorization", lambda poly: None), (solver, "methods_agree", through_sympy),
+    def unread(*args):
+        return None
+
+    patches = [(simplify, "expand_polynomial", sp.expand), (simplify, "expand_collected", unread),
+               (simplify, "_factor_terms", sp.factor_terms), (simplify, "factorization", unread),
+               (matrix_form, "expand_collected", unread), (matrix_form, "expanded_derivative", sp.diff),
+               (euler_lagrange, "derivative", sp.diff), (solver, "methods_agree", through_sympy),
                (solver, "identically_zero", vanishes), (matrix_form, "identically_zero", vanishes)]
     saved = [(module, name, getattr(module, name)) for module, name, _ in patches]
     for module, name, value in patches:

@@ -8,14 +8,18 @@ Out:
   ``c2 c3 - s2 s3`` into ``cos(theta2 + theta3)``, removes ``s² + c²`` where that shortens
   the result, and factors each coefficient by "mass-like" symbols so shared factors such
   as ``m3 (L3 + l3)`` stay visible -- never one giant expanded sum;
-- :func:`vanishes` decides exactly whether a trig polynomial is zero (methods agree,
-  skew-symmetry): the one test of :mod:`robodyn.solvers.expressions.trig`, re-exported.
+- :func:`vanishes` decides exactly whether a trig polynomial is zero: the general test of
+  :mod:`robodyn.solvers.expressions.trig`, re-exported (the solver's cross-check and
+  skew-symmetry proof use the faster ring test of :mod:`~robodyn.solvers.robots.trig_zero`,
+  which falls back to it).
 
-Only ``expand``, ``collect``, hashed pair merges (angle sums, s² + c² = 1) and ``factor`` on small coefficients are used (no
-``simplify`` on big expressions), and coefficient simplification is cached. Each gives
-exactly sympy's answer, faster: ``expand`` runs in sparse polynomial arithmetic
-(:mod:`~robodyn.solvers.robots.expansion`), ``factor_terms`` caches its sub-results, and
-``factor``'s answer is found by gcds where a generator has degree 1
+Only ``expand``, ``collect``, hashed pair merges (angle sums, s² + c² = 1) and ``factor``
+on small coefficients are used (no ``simplify`` on big expressions), and coefficient
+simplification is cached. Each gives exactly sympy's answer, faster: ``expand`` runs in
+sparse polynomial arithmetic and is collected by joint rates as it is read
+(:mod:`~robodyn.solvers.robots.expansion`), ``factor_terms`` caches its sub-results and
+runs ``gcd_terms`` on dictionaries, the pair merges of a trig monomial are worked out once,
+and ``factor``'s answer is found by gcds where a generator has degree 1
 (:mod:`~robodyn.solvers.robots.factoring`).
 """
 
