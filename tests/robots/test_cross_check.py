@@ -95,5 +95,6 @@ def test_a_robot_outside_the_ring_is_checked_by_sympy():
     kin = forward_kinematics(robot)
     with pytest.raises(Unreadable):
         methods_agree(robot, kin, newton_euler(robot, kin, detailed=False).tau, "newton-euler", None)
-    solution = solve_robot(exercise(robot, "newton-euler", want=("dynamics",)))
-    assert solution.results["methods_agree"] is True
+    for method in ("newton-euler", "euler-lagrange"):   # the other one through sympy
+        solution = solve_robot(exercise(robot, method, want=("dynamics",)))
+        assert solution.results["methods_agree"] is True
