@@ -8,14 +8,18 @@ Out:
   ``c2 c3 - s2 s3`` into ``cos(theta2 + theta3)``, removes ``s² + c²`` where that shortens
   the result, and factors each coefficient by "mass-like" symbols so shared factors such
   as ``m3 (L3 + l3)`` stay visible -- never one giant expanded sum;
-- :func:`vanishes` decides exactly whether a trig polynomial is zero (methods agree,
-  skew-symmetry): the one test of :mod:`robodyn.solvers.expressions.trig`, re-exported.
+- :func:`vanishes` decides exactly whether a trig polynomial is zero: the general test of
+  :mod:`robodyn.solvers.expressions.trig`, re-exported (the solver's cross-check and
+  skew-symmetry proof use the faster ring test of :mod:`~robodyn.solvers.robots.trig_zero`,
+  which falls back to it).
 
-Only ``expand``, ``collect``, hashed pair merges (angle sums, s² + c² = 1) and ``factor`` on small coefficients are used (no
-``simplify`` on big expressions), and coefficient simplification is cached. Each gives
-exactly sympy's answer, faster: ``expand`` runs in sparse polynomial arithmetic
-(:mod:`~robodyn.solvers.robots.expansion`), ``factor_terms`` caches its sub-results, and
-``factor``'s answer is found by gcds where a generator has degree 1
+Only ``expand``, ``collect``, hashed pair merges (angle sums, s² + c² = 1) and ``factor``
+on small coefficients are used (no ``simplify`` on big expressions), and coefficient
+simplification is cached. Each gives exactly sympy's answer, faster: ``expand`` runs in
+sparse polynomial arithmetic and is collected by joint rates as it is read
+(:mod:`~robodyn.solvers.robots.expansion`), ``factor_terms`` caches its sub-results and
+runs ``gcd_terms`` on dictionaries, the pair merges of a trig monomial are worked out once,
+and ``factor``'s answer is found by gcds where a generator has degree 1
 (:mod:`~robodyn.solvers.robots.factoring`).
 """
 
@@ -30,7 +34,7 @@ from sympy.core.mul import _keep_coeff
 
 from robodyn.solvers.expressions.numbers import as_sympy
 from robodyn.solvers.expressions.trig import vanishes  # the one exact zero test, re-exported
-from robodyn.solvers.robots.expansion import expand_polynomial
+from robodyn.solvers.robots.expansion import expand_collected, expand_polynomial, is_expanded
 from robodyn.solvers.robots.factoring import common_terms, factorization
 
 __all__ = ["readable", "readable_matrix", "simplify_trig", "combine_trig", "vanishes",
@@ -39,6 +43,33 @@ __all__ = ["readable", "readable_matrix", "simplify_trig", "combine_trig", "vani
 
 def _trig_atoms(expr: sp.Expr) -> set[sp.Basic]:
     return {a for a in expr.atoms(sp.sin, sp.cos)}
+
+
+def _product(factors: list[sp.Expr]) -> sp.Expr:
+    """``sympy.Mul(*factors)`` for factors taken in order from one expanded product (no
+    sums among them): they are already in ``Mul``'s canonical order and combined, so the
+    product is built without flattening and sorting it again."""
+    if not factors:
+        return sp.S.One
+    if len(factors) == 1:
+        return factors[0]
+    if any(f.is_Add for f in factors):
+        return sp.Mul(*factors)
+    return sp.Mul._from_args(factors, True)
+
+
+@lru_cache(maxsize=16384)
+def _has_trig(factor: sp.Expr) -> bool:
+    return factor.has(sp.sin, sp.cos)
+
+
+@lru_cache(maxsize=16384)
+def _role(factor: sp.Expr, grouping: frozenset) -> int:
+    """0 for a mass-like factor (its symbols all in ``grouping``), 1 for a trig one, 2 else."""
+    symbols = factor.free_symbols
+    if symbols and symbols <= grouping:
+        return 0
+    return 1 if _has_trig(factor) else 2
 
 
 class _TrigSum:
@@ -50,13 +81,18 @@ class _TrigSum:
     """
 
     def __init__(self, expr: sp.Expr):
+        self.expr = expr
         self.terms: dict[tuple[sp.Expr, sp.Expr], sp.Expr] = {}
+        self.written: dict[tuple[sp.Expr, sp.Expr], sp.Expr] = {}   # key -> the term as given
         for term in sp.Add.make_args(expr):
             number, rest = term.as_coeff_Mul()
             trig, symbolic = [], []
             for factor in sp.Mul.make_args(rest):
-                (trig if factor.has(sp.sin, sp.cos) else symbolic).append(factor)
-            self._add((sp.Mul(*symbolic), sp.Mul(*trig)), number)
+                (trig if _has_trig(factor) else symbolic).append(factor)
+            key = (_product(symbolic), _product(trig))
+            self.written[key] = None if key in self.terms else term
+            self._add(key, number)
+        self.merged = False
 
     def _add(self, key, number) -> None:
         total = self.terms.get(key, 0) + number
@@ -70,55 +106,16 @@ class _TrigSum:
         del self.terms[partner]
         self._add(new_key, number)
         self.queue.append(new_key)
+        self.merged = True
 
     def _try(self, key) -> bool:
         number = self.terms.get(key)
         if number is None:
             return False
         symbolic, trig = key
-        powers = trig.as_powers_dict()
-        factors = [f for f in powers if isinstance(f, (sp.sin, sp.cos))]
-        # Angle sums: cos a cos b -+ sin a sin b, sin a cos b +- cos a sin b.
-        for f in factors:
-            for g in factors:
-                if f is g or f.args[0] == g.args[0]:
-                    continue
-                a, b = f.args[0], g.args[0]
-                base = trig / (f * g)
-                if isinstance(f, sp.cos) and isinstance(g, sp.cos):
-                    if sp.default_sort_key(f) > sp.default_sort_key(g):
-                        continue
-                    partner = (symbolic, base * sp.sin(a) * sp.sin(b))
-                    other = self.terms.get(partner)
-                    if other == -number:
-                        self._merge(key, partner, (symbolic, base * sp.cos(a + b)), number)
-                        return True
-                    if other == number:
-                        self._merge(key, partner, (symbolic, base * sp.cos(a - b)), number)
-                        return True
-                elif isinstance(f, sp.sin) and isinstance(g, sp.cos):
-                    partner = (symbolic, base * sp.cos(a) * sp.sin(b))
-                    other = self.terms.get(partner)
-                    if other == number:
-                        self._merge(key, partner, (symbolic, base * sp.sin(a + b)), number)
-                        return True
-                    if other == -number:
-                        self._merge(key, partner, (symbolic, base * sp.sin(a - b)), number)
-                        return True
-        # Pythagoras: k s² R + k c² R = k R and k s² R - k R = -k c² R (and with s, c swapped).
-        for f in factors:
-            if powers[f] < 2:
-                continue
-            x = f.args[0]
-            g = sp.cos(x) if isinstance(f, sp.sin) else sp.sin(x)
-            base = trig / f ** 2
-            partner = (symbolic, base * g ** 2)
-            if self.terms.get(partner) == number:
-                self._merge(key, partner, (symbolic, base), number)
-                return True
-            partner = (symbolic, base)
-            if self.terms.get(partner) == -number:
-                self._merge(key, partner, (symbolic, base * g ** 2), -number)
+        for partner, ratio, merged, sign in _merges(trig):
+            if self.terms.get((symbolic, partner)) == ratio * number:
+                self._merge(key, (symbolic, partner), (symbolic, merged), sign * number)
                 return True
         return False
 
@@ -126,8 +123,51 @@ class _TrigSum:
         self.queue = list(self.terms)
         while self.queue:
             self._try(self.queue.pop())
-        return sp.Add(*[number * symbolic * trig
-                        for (symbolic, trig), number in self.terms.items()])
+        if not self.merged:
+            return self.expr   # the same terms: the same sum
+        return sp.Add(*[self._term(key, number) for key, number in self.terms.items()])
+
+    def _term(self, key, number) -> sp.Expr:
+        written = self.written.get(key)
+        if written is not None and written.as_coeff_Mul()[0] == number:
+            return written   # untouched by the merges: no need to multiply it out again
+        symbolic, trig = key
+        return number * symbolic * trig
+
+
+@lru_cache(maxsize=16384)
+def _merges(trig: sp.Expr) -> tuple:
+    """The pair merges a term with trig monomial ``trig`` may take part in, in the order
+    they are tried: (partner's trig monomial, partner's number / this number, the merged
+    term's trig monomial, its number / this number). A pure function of ``trig``, so it is
+    worked out once per monomial, not once per term and pass."""
+    powers = trig.as_powers_dict()
+    factors = [f for f in powers if isinstance(f, (sp.sin, sp.cos))]
+    found = []
+    # Angle sums: cos a cos b -+ sin a sin b, sin a cos b +- cos a sin b.
+    for f in factors:
+        for g in factors:
+            if f is g or f.args[0] == g.args[0]:
+                continue
+            a, b = f.args[0], g.args[0]
+            base = trig / (f * g)
+            if isinstance(f, sp.cos) and isinstance(g, sp.cos):
+                if sp.default_sort_key(f) > sp.default_sort_key(g):
+                    continue
+                partner = base * sp.sin(a) * sp.sin(b)
+                found += [(partner, -1, base * sp.cos(a + b), 1), (partner, 1, base * sp.cos(a - b), 1)]
+            elif isinstance(f, sp.sin) and isinstance(g, sp.cos):
+                partner = base * sp.cos(a) * sp.sin(b)
+                found += [(partner, 1, base * sp.sin(a + b), 1), (partner, -1, base * sp.sin(a - b), 1)]
+    # Pythagoras: k s² R + k c² R = k R and k s² R - k R = -k c² R (and with s, c swapped).
+    for f in factors:
+        if powers[f] < 2:
+            continue
+        x = f.args[0]
+        g = sp.cos(x) if isinstance(f, sp.sin) else sp.sin(x)
+        base = trig / f ** 2
+        found += [(base * g ** 2, 1, base, 1), (base, -1, base * g ** 2, -1)]
+    return tuple(found)
 
 
 def combine_trig(expr: sp.Expr) -> sp.Expr:
@@ -163,6 +203,8 @@ def _factor_inner(poly: sp.Expr) -> sp.Expr:
     factored = factorization(poly)
     if factored is None:
         factored = sp.factor(poly)
+    if factored == poly:   # irreducible: nothing to compare
+        return poly
     for factor in sp.Mul.make_args(factored):
         base = factor.base if isinstance(factor, sp.Pow) else factor
         if isinstance(base, sp.Add) and all(t.as_independent(sp.sin, sp.cos)[0].is_number
@@ -171,6 +213,35 @@ def _factor_inner(poly: sp.Expr) -> sp.Expr:
     if sp.count_ops(factored) < sp.count_ops(poly):
         return factored
     return poly
+
+
+@lru_cache(maxsize=32768)
+def _content_primitive(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """``expr.as_content_primitive(radical=False, clear=False)``, each sub-result cached.
+
+    sympy's ``Add`` and ``Mul`` versions rebuild the whole tree below them on every call,
+    and ``_factor_terms`` asks again at every level; these two follow them step by step
+    (other nodes are sympy's own)."""
+    if expr.is_Add:
+        content, primitive = sp.Add(*[_keep_coeff(*_content_primitive(a))
+                                      for a in expr.args]).primitive()
+        if not content.is_Integer and primitive.is_Add:
+            content, d = content.as_numer_denom()
+            divided = primitive / d
+            if any(a.as_coeff_Mul()[0].is_Integer for a in divided.args):
+                primitive = divided
+            else:
+                content /= d
+        return content, primitive
+    if expr.is_Mul:
+        content, args = sp.S.One, []
+        for a in expr.args:
+            c, p = _content_primitive(a)
+            content *= c
+            if p is not sp.S.One:
+                args.append(p)
+        return content, sp.Mul(*args)
+    return expr.as_content_primitive(radical=False, clear=False)
 
 
 @lru_cache(maxsize=32768)
@@ -187,7 +258,7 @@ def _factor_terms(expr: sp.Expr) -> sp.Expr:
     if expr.is_Pow or expr.is_Function:
         args = tuple(_factor_terms(a) for a in expr.args)
         return expr if args == expr.args else expr.func(*args)
-    content, primitive = expr.as_content_primitive(radical=False, clear=False)
+    content, primitive = _content_primitive(expr)
     if primitive.is_Add:
         terms = [_factor_terms(a) for a in primitive.args]
         if not any(a.as_coeff_Mul()[0].extract_multiplicatively(-1) is None for a in terms):
@@ -221,11 +292,10 @@ def _simplify_cached(expr: sp.Expr, grouping: frozenset) -> sp.Expr:
     # by trig monomial; factor each inner coefficient (m3 (L3 + l3)², -(L3 + l3) s2).
     groups: dict[sp.Expr, dict[sp.Expr, list[sp.Expr]]] = {}
     for term in expr.args:
-        factors = sp.Mul.make_args(term)
-        mass = sp.Mul(*[f for f in factors if f.free_symbols and f.free_symbols <= grouping])
-        trig = sp.Mul(*[f for f in factors if f.has(sp.sin, sp.cos)])
-        rest = sp.Mul(*[f for f in factors
-                        if not (f.free_symbols and f.free_symbols <= grouping) and not f.has(sp.sin, sp.cos)])
+        parts: tuple[list, list, list] = ([], [], [])   # mass-like, trig, rest
+        for f in sp.Mul.make_args(term):
+            parts[_role(f, grouping)].append(f)
+        mass, trig, rest = (_product(part) for part in parts)
         groups.setdefault(mass, {}).setdefault(trig, []).append(rest)
     pieces = []
     for mass, by_trig in groups.items():
@@ -258,7 +328,7 @@ def _split(term: sp.Expr, motion: frozenset) -> tuple[sp.Expr, sp.Expr]:
     for factor in sp.Mul.make_args(term):
         base = factor.base if isinstance(factor, sp.Pow) else factor
         (monomial if base in motion else coefficient).append(factor)
-    return sp.Mul(*monomial), sp.Mul(*coefficient)
+    return _product(monomial), _product(coefficient)
 
 
 def readable(expr: sp.Expr, qd: Sequence[sp.Symbol] = (), qdd: Sequence[sp.Symbol] = (),
@@ -269,11 +339,13 @@ def readable(expr: sp.Expr, qd: Sequence[sp.Symbol] = (), qdd: Sequence[sp.Symbo
     returned as one ``Add``; the printer orders them.
     """
     motion = frozenset(qd) | frozenset(qdd)
-    expr = expand_polynomial(as_sympy(expr))
-    collected: dict[sp.Expr, list[sp.Expr]] = {}
-    for term in sp.Add.make_args(expr):
-        monomial, coefficient = _split(term, motion)
-        collected.setdefault(monomial, []).append(coefficient)
+    expr = as_sympy(expr)
+    collected = None if is_expanded(expr) else expand_collected(expr, motion)
+    if collected is None:   # already expanded, or not a polynomial that the ring reads
+        collected = {}
+        for term in sp.Add.make_args(expand_polynomial(expr)):
+            monomial, coefficient = _split(term, motion)
+            collected.setdefault(monomial, []).append(coefficient)
     grouping = frozenset(grouping)
     return sp.Add(*[simplify_trig(sp.Add(*coefficients), grouping) * monomial
                     for monomial, coefficients in collected.items()])
