@@ -21,7 +21,8 @@ import sympy as sp
 from robodyn.solvers.expressions.numbers import as_sympy
 from robodyn.solvers.robots.cse.canonical import negative, product, total
 
-__all__ = ["Program", "CSEBlock", "Vec", "ZERO3", "add", "sub", "scale", "cross", "matvec",
+__all__ = ["Program", "CSEBlock", "Vec", "ZERO3", "times", "plus", "minus", "add", "sub", "scale",
+           "cross", "matvec",
            "matTvec", "cross_z", "count_operations", "floated", "symbols_read"]
 
 Vec = tuple  # three sympy expressions
@@ -161,6 +162,21 @@ def _sum(terms) -> sp.Expr:
     if not terms:
         return _ZERO
     return terms[0] if len(terms) == 1 else total(terms)
+
+
+def times(a: sp.Expr, b: sp.Expr) -> sp.Expr:
+    """a · b, built as sympy would but without its flatten (zeros and ones skipped)."""
+    return _mul(a, b)
+
+
+def plus(*terms: sp.Expr) -> sp.Expr:
+    """The sum of ``terms``, built as sympy would but without its flatten."""
+    return _sum(terms)
+
+
+def minus(a: sp.Expr) -> sp.Expr:
+    """-a, built as sympy would."""
+    return negative(_exact(a))
 
 
 def add(*vectors: Vec) -> Vec:

@@ -41,7 +41,7 @@ from typing import Sequence
 import sympy as sp
 
 from robodyn.solvers.robots.cse.program import ZERO3, Program, Vec, add, cross, cross_z, matTvec, \
-    matvec, scale
+    matvec, minus, plus, scale, times
 from robodyn.solvers.robots.cse.base_parameters import regrouped
 from robodyn.solvers.robots.cse.shoulder import dot, projected_moment, shoulder_end, \
     shoulder_levers
@@ -196,8 +196,8 @@ class Chain:
                 # Rotational state straight from the grandparent, rate q̇_j + q̇_k.
                 g = body.grouped
                 pa, pb, pdw = history[k - 2] if k >= 2 else (ZERO3, ZERO3, ZERO3)
-                rate_a, rate_b = qa[k - 1] + qa[k], qb[k - 1] + qb[k]
-                acc = qdd[k - 1] + qdd[k]
+                rate_a, rate_b = plus(qa[k - 1], qa[k]), plus(qb[k - 1], qb[k])
+                acc = plus(qdd[k - 1], qdd[k])
                 wa_in, dw_in = vec(matTvec(g, pa)), matTvec(g, pdw)
                 wb_in = wa_in if same else vec(matTvec(g, pb))
             else:
@@ -322,9 +322,9 @@ def _axial_wrench(name, body: RecursionLink, wa: Vec, wb: Vec, dw: Vec,
     constant column of RotX(α) RotZ(θ). Polarised: ½ (ω_b,z ω_a,parent + ω_a,z ω_b,parent) × a."""
     zz = body.J[2][2]
     axis = (body.R[0][2], body.R[1][2], body.R[2][2])
-    spin_acc = name(zz * dw[2])
+    spin_acc = name(times(zz, dw[2]))
     if same:
-        turning = scale(name(zz * wa[2]), cross(parent[0], axis))
+        turning = scale(name(times(zz, wa[2])), cross(parent[0], axis))
     else:
         turning = scale(HALF * zz, add(scale(wb[2], cross(parent[0], axis)),
                                        scale(wa[2], cross(parent[1], axis))))
@@ -339,7 +339,7 @@ def _product(A: Matrix3, B: Matrix3) -> Matrix3:
 
 def _matvec_named(name, U: Matrix3, v: Vec) -> Vec:
     """U v with each used entry of U named (an entry is shared by several products)."""
-    return tuple(sp.Add(*(name(U[i][j]) * v[j] for j in range(3) if v[j] != 0))
+    return tuple(plus(*(times(name(U[i][j]), v[j]) for j in range(3) if v[j] != 0))
                  for i in range(3))
 
 
@@ -354,7 +354,7 @@ def _gyroscopic(name, J: Matrix3, wa: Vec, wb: Vec, same: bool) -> Vec:
         for i in range(3):
             j, k = (i + 1) % 3, (i + 2) % 3
             difference = J[k][k] - J[j][j]
-            gyro.append(difference * _omega_product(name, wa, wb, same, j, k)
+            gyro.append(times(difference, _omega_product(name, wa, wb, same, j, k))
                         if difference != 0 else sp.S.Zero)
         return tuple(gyro)
     Jwa = tuple(name(e) for e in matvec(J, wa))
@@ -366,8 +366,8 @@ def _gyroscopic(name, J: Matrix3, wa: Vec, wb: Vec, same: bool) -> Vec:
 def _omega_product(name, wa: Vec, wb: Vec, same: bool, i: int, j: int) -> sp.Expr:
     """ω_i ω_j, or ½(a_i b_j + a_j b_i) when polarised, named once."""
     if same:
-        return name(wa[i] * wa[j])
-    return name(HALF * (wa[i] * wb[j] + wa[j] * wb[i]))
+        return name(times(wa[i], wa[j]))
+    return name(times(HALF, plus(times(wa[i], wb[j]), times(wa[j], wb[i]))))
 
 
 def _u_matrix(name, dw: Vec, wa: Vec, wb: Vec, same: bool) -> Matrix3:
@@ -379,15 +379,17 @@ def _u_matrix(name, dw: Vec, wa: Vec, wb: Vec, same: bool) -> Matrix3:
     def prod(i, j):
         return _omega_product(name, wa, wb, same, min(i, j), max(i, j))
 
-    skew = ((0, -dw[2], dw[1]), (dw[2], 0, -dw[0]), (-dw[1], dw[0], 0))
+    zero = sp.S.Zero
+    skew = ((zero, minus(dw[2]), dw[1]), (dw[2], zero, minus(dw[0])),
+            (minus(dw[1]), dw[0], zero))
     rows = []
     for i in range(3):
         row = []
         for j in range(3):
             if i == j:
                 others = [k for k in range(3) if k != i]
-                row.append(-(prod(others[0], others[0]) + prod(others[1], others[1])))
+                row.append(minus(plus(prod(others[0], others[0]), prod(others[1], others[1]))))
             else:
-                row.append(prod(min(i, j), max(i, j)) + skew[i][j])
+                row.append(plus(prod(min(i, j), max(i, j)), skew[i][j]))
         rows.append(tuple(row))
     return tuple(rows)
