@@ -280,10 +280,12 @@ def test_the_feedback_folder_is_replaced_whole(robodyn, run):
 # --------------------------------------------------------------------------- the command's time limit
 
 def test_the_command_timeout_names_the_stage_and_exits_3(robodyn, run):
-    # --no-cache: an earlier test may have left exercise 11 solved in the cache
-    result = robodyn("check", str(run.answers), "--key", str(UNIT / "u05-e11.yaml"), "--timeout", "1",
+    # A key that takes seconds to solve (a composite plate whose tensor sympy factors: about
+    # 5 s); --no-cache: an earlier test may have left it solved in the cache.
+    slow_key = HERE.parent / "data" / "bodies" / "plate-with-bore.yaml"
+    result = robodyn("check", str(run.answers), "--key", str(slow_key), "--timeout", "1",
                      "--gradebook", str(run.gradebook), "--no-cache")
-    assert_clean_error(result, code=3, says="time limit of 1 s reached while solving u05-e11")
+    assert_clean_error(result, code=3, says="time limit of 1 s reached while solving plate-with-bore")
     assert result.stderr.count("error:") == 1
     assert not run.out.exists()
 
