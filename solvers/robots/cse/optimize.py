@@ -30,6 +30,7 @@ from collections import defaultdict
 from itertools import combinations
 
 import sympy as sp
+from sympy.core.basic import _args_sortkey
 
 from robodyn.solvers.robots.cse.program import CSEBlock, floated
 
@@ -274,8 +275,10 @@ def _share(program: _Straight) -> bool:
     return changed
 
 
-def _name(factor: sp.Expr) -> str:
-    return factor.name if factor.is_Symbol else str(factor)
+def _name(factor: sp.Expr) -> tuple:
+    """A sort key that is the same in every run: symbols by name, then anything else (a
+    power, a cosine, a sum) in sympy's structural order, without printing it."""
+    return (0, factor.name, 0) if factor.is_Symbol else (1, "", _args_sortkey(factor))
 
 
 def _drop_aliases(program: _Straight) -> None:
