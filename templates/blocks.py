@@ -100,6 +100,9 @@ class _Builder:
     joints: Mapping[sp.Symbol, str]
     namer: EntryNamer
     blocks: list[Block] = field(default_factory=list)
+    # False for the terminal, which shows a chain's forms, not its LaTeX rows: a form's
+    # rows are then its whole LaTeX, unbroken (they only tell which abbreviations are used)
+    broken: bool = True
 
     @cached_property
     def printer(self) -> LatexPrinter:
@@ -223,6 +226,8 @@ class _Builder:
             if isinstance(form, bool) or form in (sp.true, sp.false):
                 word = self.catalog.document.get("true" if bool(form) else "false")
                 lines, defs = [r"\text{%s}" % word], []
+            elif not self.broken:
+                lines, defs = [printer.doprint(form)], []
             else:
                 broken = break_form(form, printer, self.namer, room,
                                     entries if number == len(forms) else None)
@@ -318,10 +323,12 @@ _SAID_BY_STEP = {"note.skew_symmetric": "fact.skew.holds",
                  "note.not_skew_symmetric": "fact.skew.fails"}
 
 
-def solution_blocks(solution, lang: str) -> list[Block]:
-    """The blocks of a solution's steps and notes, in order."""
+def solution_blocks(solution, lang: str, *, broken: bool = True) -> list[Block]:
+    """The blocks of a solution's steps and notes, in order. ``broken=False`` (the
+    terminal): each form's LaTeX is kept whole, not broken into rows that fit a page."""
     exercise = solution.exercise
-    builder = _Builder(catalog(lang), exercise_joints(exercise), entry_namer(exercise))
+    builder = _Builder(catalog(lang), exercise_joints(exercise), entry_namer(exercise),
+                       broken=broken)
     for step in solution.steps:
         builder.add_step(step)
     stated = {step.key for step in solution.steps}

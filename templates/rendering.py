@@ -227,7 +227,7 @@ def _exercise_context(solution, fmt: str, lang: str, *, with_solutions: bool,
                              catalog(lang).document.get("where", ""))
     blocks = []
     if with_solutions:
-        for block in solution_blocks(solution, lang):
+        for block in solution_blocks(solution, lang, broken=fmt != "text"):
             shown = _convert(block, fmt, terminal)
             if shown is not None:
                 blocks.append(shown)

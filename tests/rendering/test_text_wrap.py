@@ -88,3 +88,16 @@ def test_a_linear_line_breaks_at_its_outermost_sign():
     text = "t₁ = a + b⋅(c + d - e) + f⋅(g - h) - k"
     assert wrap_linear(text, 24, "     ") == ["t₁ = a + b⋅(c + d - e)", "     + f⋅(g - h) - k"]
     assert wrap_linear("short", 24) == ["short"]
+
+
+def test_the_terminal_does_not_depend_on_the_pages_line_breaking(monkeypatch, prr):
+    """The terminal skips breaking LaTeX into page rows (it shows the forms themselves); its
+    text, abbreviation notes included, is what it would be with the rows broken."""
+    import robodyn.templates.rendering as rendering
+    monkeypatch.setenv("COLUMNS", "72")
+    quick = render_solution(prr, "text", "es")
+    original = rendering.solution_blocks
+    monkeypatch.setattr(rendering, "solution_blocks",
+                        lambda solution, lang, broken=True: original(solution, lang, broken=True))
+    assert render_solution(prr, "text", "es") == quick
+    assert "Aquí cᵢ = cos θᵢ y sᵢ = sin θᵢ" in quick   # the c/s abbreviation note is still there
