@@ -20,23 +20,32 @@ import io
 
 from robodyn.solvers.checking.answer_records import CONTROL, AnswerItem, FileError, StudentAnswers, control_message
 
-__all__ = ["read_csv_answers", "csv_rows", "add_row", "grouped_items", "CSV_COLUMNS"]
+__all__ = ["read_csv_answers", "opened_csv", "csv_rows", "add_row", "grouped_items", "CSV_COLUMNS"]
 
 CSV_COLUMNS = ("student_id", "student_name", "exercise", "item", "answer")
 
 
-def read_csv_answers(text: str, name: str, cell_chars: int, file_bytes: int,
-                     failure_reason) -> tuple[list[StudentAnswers], list[FileError]]:
-    """Read a class CSV already decoded; never raises for bad content."""
+def opened_csv(text: str, name: str, file_bytes: int, expected: str):
+    """(reader, header, None) of a decoded CSV, or (None, None, the FileError) when its
+    header cannot be read or it is empty (``expected`` says what the header should be)."""
     csv.field_size_limit(max(csv.field_size_limit(), file_bytes + 1))
     reader = csv.reader(io.StringIO(text, newline=""))
     try:
         header = next(reader, None)
     except csv.Error as error:
-        return [], [FileError(name, reader.line_num, f"CSV error: {error}")]
+        return None, None, FileError(name, reader.line_num, f"CSV error: {error}")
     if header is None:
-        return [], [FileError(name, 1, "the file is empty (expected a header: "
-                                       + ", ".join(CSV_COLUMNS) + ")")]
+        return None, None, FileError(name, 1, f"the file is empty (expected {expected})")
+    return reader, header, None
+
+
+def read_csv_answers(text: str, name: str, cell_chars: int, file_bytes: int,
+                     failure_reason) -> tuple[list[StudentAnswers], list[FileError]]:
+    """Read a class CSV already decoded; never raises for bad content."""
+    reader, header, error = opened_csv(text, name, file_bytes,
+                                       "a header: " + ", ".join(CSV_COLUMNS))
+    if error is not None:
+        return [], [error]
     columns = [column.strip().lower() for column in header]
     missing = [column for column in CSV_COLUMNS if column not in columns]
     if missing:

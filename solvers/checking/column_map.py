@@ -24,13 +24,12 @@ there. An empty cell, or ``-`` (Moodle's mark for no response), is not an answer
 
 from __future__ import annotations
 
-import csv
-import io
 from dataclasses import dataclass
 from pathlib import Path
 
 from robodyn.solvers.checking.answer_records import CONTROL, FileError, StudentAnswers, control_message
-from robodyn.solvers.checking.answers_csv import CSV_COLUMNS, add_row, csv_rows, grouped_items
+from robodyn.solvers.checking.answers_csv import CSV_COLUMNS, add_row, csv_rows, grouped_items, \
+    opened_csv
 from robodyn.solvers.errors import ExerciseError
 from robodyn.solvers.exercise.field_reader import FieldReader
 from robodyn.solvers.exercise.yaml_source import read_yaml
@@ -150,15 +149,10 @@ def _header_index(header: list[str]) -> dict[str, int]:
 def read_mapped_csv(text: str, name: str, column_map: ColumnMap, cell_chars: int, file_bytes: int,
                     failure_reason) -> tuple[list[StudentAnswers], list[FileError]]:
     """Read an LMS answer CSV already decoded, through ``column_map``; never raises for bad content."""
-    csv.field_size_limit(max(csv.field_size_limit(), file_bytes + 1))
-    reader = csv.reader(io.StringIO(text, newline=""))
-    try:
-        header = next(reader, None)
-    except csv.Error as error:
-        return [], [FileError(name, reader.line_num, f"CSV error: {error}")]
-    if header is None:
-        return [], [FileError(name, 1, f"the file is empty (expected a header with the columns of "
-                                       f"{column_map.file})")]
+    reader, header, error = opened_csv(text, name, file_bytes,
+                                       f"a header with the columns of {column_map.file}")
+    if error is not None:
+        return [], [error]
     index = _header_index(header)
     missing = [f"{column!r} ({column_map.file}:{line}: {key})" for column, key, line in column_map.columns()
                if column.casefold() not in index]

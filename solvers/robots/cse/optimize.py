@@ -253,7 +253,7 @@ def _share(program: _Straight) -> bool:
     for temp in program.order:
         for product in _products(program.expr[temp]):
             factors = {f for f in product.args if not f.is_Number}
-            for pair in combinations(sorted(factors, key=_name), 2):
+            for pair in combinations(sorted(factors, key=_order_key), 2):
                 where[pair].add(temp)
     changed = False
     # Most readers first; ties in the order the program meets them (a stable sort).
@@ -275,7 +275,7 @@ def _share(program: _Straight) -> bool:
     return changed
 
 
-def _name(factor: sp.Expr) -> tuple:
+def _order_key(factor: sp.Expr) -> tuple:
     """A sort key that is the same in every run: symbols by name, then anything else (a
     power, a cosine, a sum) in sympy's structural order, without printing it."""
     return (0, factor.name, 0) if factor.is_Symbol else (1, "", _args_sortkey(factor))
